@@ -341,10 +341,13 @@ class Scene:
         movers: Sequence[int] | None = None,
         directions: ArrayLike | None = None,
         centres: ArrayLike | None = None,
+        turners: Sequence[int] | None = None,
     ) -> Moves:
         """Free travel along +x, -x, +y, -y (then any extra ``directions``) and free turns.
 
-        ``movers`` defaults to every body; ``centres`` (one per mover) to their centroids.
+        ``movers`` defaults to every body; ``centres`` (one per mover) to their centroids;
+        ``turners``, the movers whose free turns are wanted, to all of them (the others
+        get 0: turns are the costly query).
 
         Examples
         --------
@@ -373,7 +376,15 @@ class Scene:
         if not ids:
             empty = np.zeros(0)
             return Moves(np.zeros(0, dtype=np.int64), d, np.zeros((0, len(d))), c, empty, empty)
-        ccw, cw = self._turns(group, c)
+        if turners is None:
+            ccw, cw = self._turns(group, c)
+        else:
+            wanted = set(int(t) for t in turners)
+            rows = [k for k, i in enumerate(ids) if i in wanted]
+            ccw, cw = np.zeros(len(ids)), np.zeros(len(ids))
+            if rows:
+                sub = self._group(tuple(ids[k] for k in rows))
+                ccw[rows], cw[rows] = self._turns(sub, c[rows])
         travel = self._slides(group, None if directions is None else d)
         return Moves(np.array(ids, dtype=np.int64), d, travel, c, ccw, cw)
 

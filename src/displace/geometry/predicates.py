@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from .contact import eps_of
 from .packed import pack, repad, sat_depth
@@ -11,7 +11,12 @@ from .polygon import as_points
 from .shape import Shape
 from .tolerance import Tolerance
 
-__all__ = ["convex_overlap", "point_in_polygon", "shapes_overlap"]
+__all__ = [
+    "convex_overlap",
+    "grid_in_polygon",
+    "point_in_polygon",
+    "shapes_overlap",
+]
 
 
 def convex_overlap(a: ArrayLike, b: ArrayLike, tol: Tolerance | float) -> bool:
@@ -84,3 +89,29 @@ def point_in_polygon(point: ArrayLike, polygon: ArrayLike, eps: float = 0.0) -> 
     with np.errstate(divide="ignore", invalid="ignore"):
         x_cross = a[:, 0] + (y - a[:, 1]) * d[:, 0] / d[:, 1]
     return bool(np.count_nonzero(straddle & (x_cross > x)) % 2)
+
+
+def grid_in_polygon(xs: ArrayLike, ys: ArrayLike, polygon: ArrayLike) -> NDArray[np.bool_]:
+    """Whether each grid point ``(xs[j], ys[i])`` lies inside the simple polygon: ``(len(ys), len(xs))``.
+
+    Scanlines with the even-odd rule: each point counts the edges its row crosses
+    left of it.  Points on the boundary may fall
+    either way.
+
+    Examples
+    --------
+    >>> ell = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]
+    >>> grid_in_polygon([0.5, 1.5], [0.5, 1.5], ell).astype(int).tolist()
+    [[1, 1], [1, 0]]
+    """
+    gx = np.asarray(xs, dtype=np.float64)
+    gy = np.asarray(ys, dtype=np.float64)
+    a = as_points(polygon)
+    b = np.roll(a, -1, axis=0)
+    y = gy[:, None]
+    straddles = (a[None, :, 1] > y) != (b[None, :, 1] > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = a[None, :, 0] + (y - a[None, :, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
+    cross = np.where(straddles, cross, np.inf)
+    out = (cross[:, None, :] <= gx[None, :, None]).sum(axis=2) % 2 == 1
+    return out

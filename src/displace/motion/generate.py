@@ -24,7 +24,9 @@ from functools import cached_property, reduce
 import numpy as np
 
 from ..geometry.batch import AXIS_DIRECTIONS
-from ..model.pose import Pose
+from ..geometry.measurement import disc_blocked_intervals
+from ..geometry.polygon import signed_area
+from ..model.pose import Pose, place
 from ..model.riddle import Riddle
 from .model import MoveModel
 from .moves import Move, Rotate, Translate
@@ -118,18 +120,52 @@ class MoveGenerator:
         self.movers = [i for i, p in enumerate(pieces) if p.moves]
         self.targets = {self.riddle.index(t.piece): t for t in self.riddle.targets}
         self.calls = 0
+        self._turners = [i for i in self.movers if self._may_turn(i)]
+        self._turner_set = frozenset(self._turners)
         static_pts = np.concatenate([np.concatenate(s.parts) for s in self.world.static])
         self._static_coords = (np.unique(static_pts[:, 0]), np.unique(static_pts[:, 1]))
         self._edge_angles = [self._start_edge_angles(i) for i in range(len(pieces))]
+        stops = self.model.slide_stops
+        if "turn" in stops:
+            self._static_parts = [part for shape in self.world.static for part in shape.parts]
+            self._static_boxes = np.array(
+                [(*part.min(axis=0), *part.max(axis=0)) for part in self._static_parts]
+            ).reshape(-1, 4)
+            self._radius = [self.world.radius(i) for i in range(len(pieces))]
+        if "recess" in stops:
+            outlines = [(w.polygon, False) for w in self.riddle.walls]
+            self._static_recesses = _recess_points([*outlines, (self.riddle.border, True)])
+            self._hollow = [
+                i for i, p in enumerate(pieces) if len(self.world.start_shapes[i].parts) > 1
+            ]
         self.lattice: tuple[float, float] | None = None
         if "lattice" in self.model.slide_stops:
             self.lattice = self._lattice()
 
     # ----------------------------------------------------------------- helpers
     def _start_edge_angles(self, i: int) -> np.ndarray:
+        """Directions (degrees) of piece ``i``'s long edges — at least half its longest.
+
+        Short edges (the facets of a polygonised arc) would make ``align`` turns creep.
+        """
         pts = np.asarray(self.riddle.pieces[i].polygon, dtype=float)
         d = np.roll(pts, -1, axis=0) - pts
+        length = np.hypot(d[:, 0], d[:, 1])
+        d = d[length >= 0.5 * length.max()]
         return np.degrees(np.arctan2(d[:, 1], d[:, 0]))
+
+    def _may_turn(self, i: int) -> bool:
+        """Whether the model can generate any rotation of piece ``i`` (else its turns are not asked)."""
+        piece, rotations = self.riddle.pieces[i], self.model.rotations
+        if not piece.can_rotate:
+            return False
+        target = self.targets.get(i)
+        fixed = not (piece.can_slide_x or piece.can_slide_y)
+        return bool(
+            rotations & {"step", "contact", "align", "clear"}
+            or ("target" in rotations and target is not None and target.angle is not None)
+            or ("clear-fixed" in rotations and fixed)
+        )
 
     def _lattice(self) -> tuple[float, float]:
         steps = riddle_lattice(self.riddle)
@@ -164,11 +200,17 @@ class MoveGenerator:
             lo, hi = extent
             s = np.concatenate([c - lo, c - hi]) * sign
             stops += s[(s > eps) & (s < limit - eps)].tolist()
+        # stops found anywhere along the line: keep those on this side, within the free travel
+        wanted: list[float] = []
         if "target" in model and i in self.targets:
-            pose = state[i]
-            s = (self.targets[i].anchor[axis] - (pose.x, pose.y)[axis]) * sign
-            if eps < s <= limit + eps:
-                stops.append(min(s, limit))
+            wanted.append((self.targets[i].anchor[axis] - (state[i].x, state[i].y)[axis]) * sign)
+        if "turn" in model and self.riddle.pieces[i].can_rotate:
+            wanted += self._turn_stops(state, i, axis, sign, limit)
+        if "recess" in model:
+            wanted += self._recess_stops(state, i, axis, sign)
+        if self.extra_stops is not None:
+            wanted += self.extra_stops(self, state, i, axis, sign, free)
+        stops += [min(s, limit) for s in wanted if eps < s <= limit + eps]
         if self.lattice is not None:
             # lattice points are absolute: the anchor's offset from its start is a multiple of g
             g = self.lattice[axis]
@@ -180,13 +222,59 @@ class MoveGenerator:
             while first + k * g <= limit + eps:
                 stops.append(first + k * g)
                 k += 1
-        if self.extra_stops is not None:
-            stops += [
-                s
-                for s in self.extra_stops(self, state, i, axis, sign, free)
-                if eps < s <= limit + eps
-            ]
         return _unique(stops, eps)
+
+    def _turn_stops(self, state: State, i: int, axis: int, sign: int, limit: float) -> list[float]:
+        """Middles of the stretches of a slide on which piece ``i`` can turn all the way round."""
+        pose = state[i]
+        radius = self._radius[i] - self.eps
+        a = (pose.x, pose.y)
+        d = (float(sign), 0.0) if axis == 0 else (0.0, float(sign))
+        lo = (min(a[0], a[0] + d[0] * limit) - radius, min(a[1], a[1] + d[1] * limit) - radius)
+        hi = (max(a[0], a[0] + d[0] * limit) + radius, max(a[1], a[1] + d[1] * limit) + radius)
+        box = self._static_boxes
+        near = (box[:, 0] < hi[0]) & (box[:, 2] > lo[0]) & (box[:, 1] < hi[1]) & (box[:, 3] > lo[1])
+        parts = [self._static_parts[k] for k in np.flatnonzero(near)]
+        for j, other in enumerate(state):
+            if j != i:
+                shape = self.world.shape_at(j, other)
+                x0, y0, x1, y1 = shape.bounds
+                if x0 < hi[0] and x1 > lo[0] and y0 < hi[1] and y1 > lo[1]:
+                    parts.extend(shape.parts)
+        blocked = sorted(
+            (float(t0), float(t1))
+            for t0, t1 in disc_blocked_intervals(parts, a, d, radius)
+            if t0 < t1 and t1 > 0.0 and t0 < limit
+        )
+        out, start = [], 0.0
+        for t0, t1 in [*blocked, (limit, math.inf)]:
+            if t0 >= start and start > self.eps:  # a free stretch [start, t0] not at the start
+                out.append((start + min(t0, limit)) / 2.0)
+            start = max(start, t1)
+        return out
+
+    def _recess_stops(self, state: State, i: int, axis: int, sign: int) -> list[float]:
+        """Slides that bring piece ``i``'s side level with the deepest point of a recess."""
+        across = 1 - axis
+        recesses = [self._static_recesses]
+        for j in self._hollow:
+            if j != i:
+                p = self.riddle.pieces[j]
+                outline = place(p.polygon, p.anchor, p.angle, state[j])
+                recesses.append(_recess_points([(outline, False)]))
+        pts = np.concatenate(self.world.shape_at(i, state[i]).parts)
+        out: list[float] = []
+        for side in (1, -1):
+            found = [r[(across, side)] for r in recesses if len(r[(across, side)])]
+            if not found:
+                continue
+            bottoms = np.concatenate(found)
+            reach = pts[:, across] * side
+            lead = pts[reach >= reach.max() - self.eps, axis]
+            lead_at = (lead.min() + lead.max()) / 2.0
+            beyond = bottoms[bottoms[:, across] * side >= reach.max() - self.eps]
+            out += ((beyond[:, axis] - lead_at) * sign).tolist()
+        return out
 
     @cached_property
     def way(self) -> WayCheck:
@@ -258,7 +346,7 @@ class MoveGenerator:
         pieces = self.riddle.pieces
         scene = self.world.scene(state)
         centres = np.array([(state[i].x, state[i].y) for i in self.movers])
-        batch = scene.all_moves(self.movers, centres=centres)
+        batch = scene.all_moves(self.movers, centres=centres, turners=self._turners)
         out: list[tuple[Move, State]] = []
         for row, i in enumerate(self.movers):
             piece, pose = pieces[i], state[i]
@@ -275,7 +363,7 @@ class MoveGenerator:
                 for s in self._slide_stops(state, i, axis, sign, free, extent):
                     move = Translate(piece.id, s * dx + 0.0, s * dy + 0.0)
                     out.append((move, _replace(state, i, _snap(move.apply(pose), self, i))))
-            if piece.can_rotate:
+            if i in self._turner_set:
                 ccw = math.degrees(batch.ccw[row])
                 cw = math.degrees(batch.cw[row])
                 for a in self._rotation_stops(i, pose, ccw, cw, state):
@@ -307,6 +395,36 @@ class MoveGenerator:
             return None
         move = Translate(piece.id, vx, vy)
         return move, _replace(state, i, Pose(t.anchor[0], t.anchor[1], pose.angle))
+
+
+def _recess_points(
+    outlines: Sequence[tuple[Sequence[tuple[float, float]], bool]],
+) -> dict[tuple[int, int], np.ndarray]:
+    """Deepest points of the recesses in outlines, by (axis, side): ``(n, 2)`` arrays.
+
+    Each outline comes with whether the free space is inside it (the border) or
+    outside (walls, pieces).  A recess bottom towards ``side`` (±1) along ``axis``
+    is a vertex that reaches farther that way than both its neighbours and at
+    which the free space is convex — it lies in a pocket of the object.
+    """
+    found: dict[tuple[int, int], list[tuple[float, float]]] = {
+        (a, side): [] for a in (0, 1) for side in (1, -1)
+    }
+    for outline, free_inside in outlines:
+        pts = list(outline)
+        ccw = signed_area(pts) > 0
+        n = len(pts)
+        for k, v in enumerate(pts):
+            u, w = pts[k - 1], pts[(k + 1) % n]
+            turn = (v[0] - u[0]) * (w[1] - v[1]) - (v[1] - u[1]) * (w[0] - v[0])
+            free_convex = (turn > 0) == (ccw == free_inside)
+            if turn == 0 or not free_convex:
+                continue
+            for a in (0, 1):
+                for side in (1, -1):
+                    if v[a] * side > u[a] * side and v[a] * side > w[a] * side:
+                        found[(a, side)].append(v)
+    return {k: np.array(v, dtype=float).reshape(-1, 2) for k, v in found.items()}
 
 
 def _snap(pose: Pose, gen: MoveGenerator, i: int) -> Pose:

@@ -12,6 +12,12 @@ up to first contact):
   another piece, a wall or the border (needed to pass through gaps exactly as wide
   as the piece, and complete for axis-aligned rectangles, see ``lattice``);
 * ``target`` — stop where a piece with a target lines up with it;
+* ``turn`` — for a piece that also rotates: stop in the middle of each stretch
+  of the slide (but the one it starts in) on which it can turn all the way
+  round, its turning disc clear of everything (e.g. a bar in a corner room);
+* ``recess`` — stop where the piece's side, the point of it farthest across the
+  slide, is level with the deepest point of a recess in another object (a
+  pocket in a wall), so that it can then slide deepest into it;
 * ``lattice`` — stop at every multiple of the riddle's coordinate lattice (the
   greatest common step of all coordinates): for axis-aligned rectangles that only
   slide along x and y, every position where stopping can matter, so breadth-first
@@ -22,7 +28,8 @@ Rotations (always checked continuously by the kernel):
 * ``step`` — by the riddle's rotation step, both senses (the thesis's 1° grid);
 * ``contact`` — rotate until contact;
 * ``target`` — rotate to the target angle;
-* ``align`` — rotate until an edge of the piece is parallel to an axis;
+* ``align`` — rotate until a long edge of the piece (at least half its longest)
+  is parallel to an axis;
 * ``clear`` — turn an obstacle that blocks a targeted piece's straight way to its
   target until it no longer does (scanned in steps of the rotation step, at least
   5°), e.g. the gap of a ring turned into line;
@@ -41,7 +48,7 @@ from dataclasses import dataclass
 
 __all__ = ["ROTATIONS", "SLIDE_STOPS", "MoveModel"]
 
-SLIDE_STOPS = ("contact", "align", "target", "lattice")
+SLIDE_STOPS = ("contact", "align", "target", "turn", "recess", "lattice")
 ROTATIONS = ("step", "contact", "target", "align", "clear", "clear-fixed")
 
 
@@ -71,7 +78,7 @@ class MoveModel:
     def rich(cls) -> MoveModel:
         """Every stop and rotation kind except the lattice: the default for ``auto``."""
         return cls(
-            frozenset({"contact", "align", "target"}),
+            frozenset({"contact", "align", "target", "turn", "recess"}),
             frozenset({"step", "contact", "target", "align", "clear"}),
             True,
         )
@@ -82,6 +89,8 @@ class MoveModel:
             "contact": "contact",
             "align": "edge alignments",
             "target": "target lines",
+            "turn": "places to turn round",
+            "recess": "recesses",
             "lattice": "every lattice point",
         }
         rot_words = {

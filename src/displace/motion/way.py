@@ -1,10 +1,13 @@
-"""Which objects stand in the straight way of a targeted piece to its target.
+"""Which objects stand in the way of a targeted piece to its target.
 
-The way is the union of the convex hulls of each of the piece's parts at its pose
-and at its target position; an object blocks when its interior meets that
-corridor (separating axes with the riddle's tolerance).  The blockers heuristic
-counts these objects, and the move generator's "clear" rotations turn an
-obstacle until it no longer blocks.  Pure Python on a few small polygons beats
+A way is a polyline of the piece's anchor from its pose to its target: the
+straight segment, and — for a piece that slides along x and y — the two
+L-shaped ways along the axes (x first or y first).  Its corridor is the union of
+the convex hulls of each of the piece's parts at the two ends of each leg; an
+object blocks when its interior meets that corridor (separating axes with the
+riddle's tolerance).  The blockers heuristic counts these objects on the best
+way, and the move generator's "clear" rotations turn an obstacle until it no
+longer blocks the straight way.  Pure Python on a few small polygons beats
 numpy's call overhead here, and results are cached per pose pair, so moving one
 obstacle re-checks one pair.
 
@@ -14,14 +17,21 @@ Examples
 >>> from displace.motion.world import World
 >>> r = load_riddle("thesis/obstacles-2")
 >>> way = WayCheck(World(r), {0: r.targets[0]})
->>> sorted(way.blockers(r.start_state(), 0)[0])   # O1 and O2 stand in M's way
+>>> sorted(way.blockers(r.start_state(), 0)[0])   # O1 and O2 stand in M's straight way
 [1, 2]
+>>> for legs, pieces, walls in way.ways(r.start_state(), 0):   # straight, x first, y first
+...     print(legs, sorted(pieces), walls)
+1 [1, 2] 0
+2 [2] 0
+2 [1] 0
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 
+from ..geometry.batch import Scene
 from ..model.riddle import Target
 from .world import State, World
 
@@ -29,11 +39,11 @@ __all__ = ["WayCheck"]
 
 
 class WayCheck:
-    """Which objects block a targeted piece's straight way to its target.
+    """Which objects block a targeted piece's ways to its target.
 
-    The way is the union of the convex hulls of each of the piece's parts at its
-    pose and at its target; an object blocks when its interior meets that corridor
-    (separating axes with the riddle's tolerance).  Pure Python on a few small
+    Way 0 is the straight one; for a piece that slides along x and y but not
+    freely, and whose target is off both axes through its anchor, ways 1 and 2
+    are the L-shaped ones (x first, y first).  Pure Python on a few small
     polygons beats numpy's call overhead here, and results are cached per pose
     pair, so moving one obstacle re-checks one pair.
     """
@@ -46,6 +56,8 @@ class WayCheck:
         self._bodies: dict[tuple, tuple[list, tuple]] = {}
         self._pairs: dict[tuple, bool] = {}
         self._walls_cache: dict[tuple, int] = {}
+        self._exits: dict[tuple, bool] = {}
+        self._travel: dict[tuple, list[float]] = {}
         self._walls = [_convex_parts_of(w) for w in self.world.walls]
         self._local = [
             [
@@ -55,19 +67,42 @@ class WayCheck:
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
 
-    def _corridor(self, state: State, i: int) -> tuple[list, tuple] | None:
+    def way_count(self, state: State, i: int) -> int:
+        """How many ways piece ``i`` has to its target from ``state`` (0 when it is there)."""
         p, t = state[i], self.targets[i]
         vx, vy = t.anchor[0] - p.x, t.anchor[1] - p.y
         if math.hypot(vx, vy) <= self.eps:
+            return 0
+        piece = self.world.riddle.pieces[i]
+        axial = abs(vx) <= self.eps or abs(vy) <= self.eps
+        return 1 if axial or not (piece.can_slide_x and piece.can_slide_y) else 3
+
+    def _legs(self, state: State, i: int, way: int) -> list[tuple[float, float]]:
+        """The anchor's polyline along ``way``: its pose, its corner (L-ways), its target."""
+        p, (tx, ty) = state[i], self.targets[i].anchor
+        if way == 0:
+            return [(p.x, p.y), (tx, ty)]
+        corner = (tx, p.y) if way == 1 else (p.x, ty)
+        return [(p.x, p.y), corner, (tx, ty)]
+
+    def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple] | None:
+        if way >= self.way_count(state, i):
             return None
-        key = (i, p)
+        p = state[i]
+        key = (i, p, way)
         hit = self._corridors.get(key)
         if hit is None:
+            pts_at_pose = [
+                [(float(x), float(y)) for x, y in part] for part in self.world.shape_at(i, p).parts
+            ]
+            legs = self._legs(state, i, way)
             parts = []
-            for part in self.world.shape_at(i, p).parts:
-                pts = [(float(x), float(y)) for x, y in part]
-                hull = _hull(pts + [(x + vx, y + vy) for x, y in pts])
-                parts.append((hull, _normals(hull)))
+            for (ax, ay), (bx, by) in itertools.pairwise(legs):
+                for pts in pts_at_pose:
+                    ends = [(x + ax - p.x, y + ay - p.y) for x, y in pts]
+                    ends += [(x + bx - p.x, y + by - p.y) for x, y in pts]
+                    hull = _hull(ends)
+                    parts.append((hull, _normals(hull)))
             hit = (parts, _bbox([q for hull, _ in parts for q in hull]))
             if len(self._corridors) > 100_000:
                 self._corridors.clear()
@@ -95,12 +130,12 @@ class WayCheck:
             self._bodies[key] = hit
         return hit
 
-    def blocks(self, state: State, i: int, j: int) -> bool:
-        """Whether piece ``j`` meets the straight way of targeted piece ``i``."""
-        corridor = self._corridor(state, i)
+    def blocks(self, state: State, i: int, j: int, way: int = 0) -> bool:
+        """Whether piece ``j`` meets way ``way`` (default: the straight one) of targeted piece ``i``."""
+        corridor = self._corridor(state, i, way)
         if corridor is None:
             return False
-        key = (i, state[i], j, state[j])
+        key = (i, state[i], way, j, state[j])
         hit = self._pairs.get(key)
         if hit is None:
             hit = _meets(corridor, self._body(j, state[j]), self.eps)
@@ -109,18 +144,84 @@ class WayCheck:
             self._pairs[key] = hit
         return hit
 
-    def blockers(self, state: State, i: int) -> tuple[frozenset[int], int]:
-        """(indices of the pieces in the way, number of walls in the way)."""
-        corridor = self._corridor(state, i)
+    def blockers(self, state: State, i: int, way: int = 0) -> tuple[frozenset[int], int]:
+        """(indices of the pieces in the way, number of wall parts in the way)."""
+        corridor = self._corridor(state, i, way)
         if corridor is None:
             return frozenset(), 0
-        pieces = frozenset(j for j in range(len(state)) if j != i and self.blocks(state, i, j))
-        p = state[i]
-        walls = self._walls_cache.get((i, p))
+        pieces = frozenset(j for j in range(len(state)) if j != i and self.blocks(state, i, j, way))
+        key = (i, state[i], way)
+        walls = self._walls_cache.get(key)
         if walls is None:
             walls = sum(_meets(corridor, w, self.eps) for w in self._walls)
-            self._walls_cache[(i, p)] = walls
+            self._walls_cache[key] = walls
         return pieces, walls
+
+    def slides_out(self, state: State, i: int, j: int, way: int = 0) -> bool:
+        """Whether piece ``j`` can leave way ``way`` of piece ``i`` in one straight slide.
+
+        Only the walls and the border count here (other pieces may still move
+        away), and a piece that cannot slide is given the benefit of the doubt (a
+        turn may clear the way).  The distance to leave is measured per axis, on
+        the parts' extents: never less than the true one.
+        """
+        piece = self.world.riddle.pieces[j]
+        axes = [a for a, ok in ((0, piece.can_slide_x), (1, piece.can_slide_y)) if ok]
+        if not axes:
+            return True
+        key = (i, state[i], way, j, state[j])
+        hit = self._exits.get(key)
+        if hit is None:
+            corridor = self._corridor(state, i, way)
+            body, _ = self._body(j, state[j])
+            dirs, need = [], []
+            for axis in axes:
+                for sign in (1.0, -1.0):
+                    dirs.append((sign, 0.0) if axis == 0 else (0.0, sign))
+                    need.append(_leave_distance(corridor[0], body, axis, sign, self.eps))
+            travel = self._static_travel(j, state[j], tuple(dirs))
+            hit = any(n <= t + self.eps for n, t in zip(need, travel, strict=True))
+            self._exits[key] = hit
+        return hit
+
+    def _static_travel(self, j: int, pose, dirs: tuple) -> list[float]:
+        """Free travel of piece ``j`` at ``pose`` along ``dirs`` among the walls only (cached)."""
+        key = (j, pose, dirs)
+        hit = self._travel.get(key)
+        if hit is None:
+            scene = Scene([self.world.shape_at(j, pose)], self.world.static, self.world.tol)
+            hit = scene.free_travels(0, list(dirs)).tolist()
+            self._travel[key] = hit
+        return hit
+
+    def ways(self, state: State, i: int) -> list[tuple[int, frozenset[int], int]]:
+        """Every way of piece ``i`` as (its number of legs, the pieces in it, wall parts in it)."""
+        return [
+            (1 if way == 0 else 2, *self.blockers(state, i, way))
+            for way in range(self.way_count(state, i))
+        ]
+
+
+def _leave_distance(corridor: list, body: list, axis: int, sign: float, eps: float) -> float:
+    """How far ``body`` must slide along ``sign`` × ``axis`` to be clear of the corridor parts.
+
+    Every corridor part whose extent across the slide overlaps a body part's must
+    end up behind it; measured on extents, so never less than the true distance.
+    """
+    across = 1 - axis
+    need = 0.0
+    for pts, _ in body:
+        b_lo = min(q[across] for q in pts)
+        b_hi = max(q[across] for q in pts)
+        b_back = min(sign * q[axis] for q in pts)
+        for hull, _ in corridor:
+            if (
+                min(b_hi, max(q[across] for q in hull)) - max(b_lo, min(q[across] for q in hull))
+                <= eps
+            ):
+                continue
+            need = max(need, max(sign * q[axis] for q in hull) - b_back)
+    return need
 
 
 def _convex_parts_of(shape) -> tuple[list, tuple]:

@@ -5,33 +5,41 @@ interchangeable pieces compared as a set (:class:`~displace.motion.keys.StateKey
 
 Moves (:meth:`~displace.motion.model.MoveModel.rich`): slides along each allowed
 axis stop at contact, where the piece's extent lines up with another object's
-edge (so it threads gaps exactly its own width), and where a targeted piece
-lines up with its target; rotations are checked continuously and go by the
-riddle's step, until contact, to the target angle and to axis-parallel edges (so
-no 1° creeping is needed); a targeted piece moves straight onto its target when
-that way is free.  For sliding-block puzzles — every movable piece an
-axis-aligned rectangle that only slides along x and y, on a common coordinate
-lattice — the stops are every lattice point instead: a complete move model, so
-breadth-first search returns the true minimum number of straight moves.
+edge (so it threads gaps exactly its own width), where a targeted piece lines up
+with its target, where a piece that turns finds room to turn all the way round,
+and where its side is level with the bottom of a recess (a pocket in a wall);
+rotations are checked continuously and go by the riddle's step, until contact,
+to the target angle and to axis-parallel long edges (so no 1° creeping is
+needed); a targeted piece moves straight onto its target when that way is free.
+For sliding-block puzzles — every movable piece an axis-aligned rectangle that
+only slides along x and y, on a common coordinate lattice — the stops are every
+lattice point instead: a complete move model, so breadth-first search returns
+the true minimum number of straight moves.
 
 Search: weighted A* (``f = g + 2 h``) on the ``blockers`` heuristic (moves still
-needed by the main piece plus one per piece in its way), one move = cost 1.  On
-200 generated riddles it needed 12 times fewer expansions than greedy best-first,
-which gets lost on plateaus of equal estimates.
+needed by the main piece along its cheapest straight or L-shaped way, at least
+as many legs as the walls force, plus one per piece in that way — two if the
+walls leave it no single slide out), one move = cost 1.  On 200 generated
+riddles it needed 12 times fewer expansions than greedy best-first, which gets
+lost on plateaus of equal estimates.
 
 Tiers: the first graph is coarse — slides stop only at contact and at target
 lines, rotations only go to the target angle or (for an obstacle that can only
 turn) until it clears the main piece's way — and solves most riddles in a
 handful of expansions.  When a tier is exhausted or has used its share of
-expansions (:data:`TIER_NODES`), the next one is searched: the rich model above,
-then (when the riddle's coordinates share a lattice of at most 64 steps across)
-slides stopping at every lattice point, at contact and at target lines, with
-turns by the rotation step — a graph in which any sequence of lattice slides and
-step turns can be replayed, and which is finite for most riddles.  Best-first
-search expands every reachable node before it gives up, so an empty frontier of
-the last tier is an exhaustive proof of "unsolvable" under its move model.
-Sliding-block puzzles have one tier, the lattice, searched breadth-first by
-default (as fast there, and optimal).
+expansions (:data:`TIER_NODES`), the next one is searched: the openings (the
+coarse stops plus places to turn round and recesses, with turns to
+axis-parallel edges: enough for the spiral and the half discs), then the rich
+model above, then (when the riddle's coordinates share a lattice of at most 64
+steps across) slides stopping at every lattice point, at contact and at target
+lines, with turns by the rotation step — a graph in which any sequence of
+lattice slides and step turns can be replayed, and which is finite for most
+riddles.  Best-first search expands every reachable node before it gives up, so
+an empty frontier of the last tier is an exhaustive proof of "unsolvable" under
+its move model.  Sliding-block puzzles in a plain rectangular box have one tier,
+the lattice, searched breadth-first by default (as fast there, and optimal); any
+sliding-block riddle searched breadth-first or by Dijkstra sees the complete
+lattice graph alone, so its answer is the true minimum.
 
 Examples
 --------
@@ -60,7 +68,7 @@ __all__ = ["Auto", "is_sliding_block"]
 
 
 #: expansions allowed in each tier but the last, before handing over to the next
-TIER_NODES = (1_000, 1_000)
+TIER_NODES = (300, 1_000, 1_000)
 
 #: the lattice tier is only tried when it has at most this many stops across the border
 _MAX_LATTICE_STOPS = 64
@@ -120,25 +128,26 @@ class Auto(Planner):
         def graph(model: MoveModel) -> Graph:
             return Graph(MoveGenerator(world, model), key, 1.0, "moves", node)
 
+        #: the complete lattice graph of a sliding-block puzzle, searched alone by optimal searches
+        self.complete: Graph | None = None
         if is_sliding_block(riddle):
             blocks = sliding_block_generator(world)
             if blocks is not None:
-                self.tiers = [Graph(blocks, blocks.state_key, 1.0, "moves", node)]
-                self.default_search = "bfs"  # as fast here, and optimal
-                return self.tiers[0]
-            try:
-                self.tiers = [graph(MoveModel(frozenset({"lattice"}), frozenset(), True))]
+                self.complete = Graph(blocks, blocks.state_key, 1.0, "moves", node)
+            elif _has_lattice(riddle):
+                self.complete = graph(MoveModel(frozenset({"lattice"}), frozenset(), True))
+            if blocks is not None:  # a puzzle in a plain box: breadth-first is as fast, and optimal
                 self.default_search = "bfs"
-            except ValueError:  # no common lattice: fall back to the general tiers
-                pass
-            else:
-                return self.tiers[0]
+                self.tiers = [self.complete]
+                return self.complete
         coarse = MoveModel(
             frozenset({"contact", "target"}), frozenset({"target", "clear-fixed"}), True
         )
-
-        def rich() -> Graph:
-            return graph(MoveModel.rich())
+        openings = MoveModel(
+            frozenset({"contact", "target", "turn", "recess"}),
+            frozenset({"target", "align", "clear-fixed"}),
+            True,
+        )
 
         def lattice() -> Graph:
             gen = _lattice_model(world)
@@ -146,7 +155,7 @@ class Auto(Planner):
             return Graph(gen, key, 1.0, "moves", node)
 
         # later tiers are built only when a search reaches them
-        self.tiers = [graph(coarse), rich]
+        self.tiers = [graph(coarse), lambda: graph(openings), lambda: graph(MoveModel.rich())]
         if _has_lattice(riddle):
             self.tiers.append(lattice)
         return self.tiers[0]
@@ -167,13 +176,16 @@ class Auto(Planner):
         exhaustion is reported as ``unsolvable``.
         """
         budget = budget or Budget()
+        tiers = self.tiers
+        if self.complete is not None and (search or self.default_search) in ("bfs", "dijkstra"):
+            tiers = [self.complete]  # an optimal search must see the complete model only
         totals = {"expanded": 0, "generated": 0, "distinct": 0, "seconds": 0.0}
         sol: Solution | None = None
-        for n, tier in enumerate(self.tiers, 1):
+        for n, tier in enumerate(tiers, 1):
             if callable(tier):
-                tier = self.tiers[n - 1] = tier()
+                tier = tiers[n - 1] = tier()
             nodes = None if budget.nodes is None else max(budget.nodes - totals["expanded"], 0)
-            own_cap = n < len(self.tiers) and (nodes is None or nodes > TIER_NODES[n - 1])
+            own_cap = n < len(tiers) and (nodes is None or nodes > TIER_NODES[n - 1])
             left = Budget(
                 seconds=None
                 if budget.seconds is None

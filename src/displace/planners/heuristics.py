@@ -11,10 +11,11 @@ its kernel view and its targets) and returns ``h(state) -> float``:
 * ``gauss`` — thesis 6.1.2, first idea: the thesis's distance plus a field made of
   a two-dimensional Gaussian on every obstacle, averaged along the straight way
   to the target, and a sink (a negative Gaussian) at the target;
-* ``blockers`` — ours, in moves: one move for each targeted piece not yet on its
-  target (two if its angle is wrong too), plus one for every piece or wall part
-  that blocks its straight way (every blocking piece must move at least once, and
-  a blocking wall forces a detour of at least one more move), plus a small
+* ``blockers`` — ours, in moves: for each targeted piece not yet on its target,
+  the cheapest of its ways there (straight, or L-shaped along the axes for a
+  piece that slides along x and y): one move per leg, plus one for every piece
+  that blocks that way (every blocking piece must move at least once), plus one
+  if a wall blocks it (a detour); one more if its angle is wrong; a small
   tie-break by distance.  It counts exactly the moves the thesis's heuristic
   cannot see: those of the obstacles.
 
@@ -37,8 +38,11 @@ from collections.abc import Callable
 
 import numpy as np
 
+from ..geometry.polygon import is_convex
+from ..geometry.predicates import point_in_polygon
 from ..motion.generate import MoveGenerator, fold_angle
 from ..motion.world import State
+from .legs import LegMap
 
 __all__ = ["HEURISTICS", "Heuristic", "get_heuristic"]
 
@@ -106,9 +110,15 @@ def gauss(gen: MoveGenerator, sigma: float | None = None, samples: int = 16) -> 
 class _BlockersHeuristic:
     """Ours: moves still needed by the targeted pieces and by what blocks their way.
 
-    Evaluated incrementally: the search announces the state it expands
-    (:meth:`expand`), and a child that differs from it in one obstacle only
-    re-checks that obstacle against the way.
+    Each way of a targeted piece to its target (:class:`~displace.motion.way.WayCheck`:
+    the straight one and, for a piece that slides along x and y, the two L-shaped
+    ones) costs one move per leg, one per piece in it (two if the walls leave it
+    no single slide out of the way) and one more if a wall is in it; the estimate takes the cheapest way, and at least the fewest axis-parallel
+    legs the walls leave its anchor (:class:`~displace.planners.legs.LegMap`, for
+    a piece that slides along x and y only, when the walls or a non-convex border
+    can force detours).  Evaluated incrementally: the search
+    announces the state it expands (:meth:`expand`), and a child that differs
+    from it in one obstacle only re-checks that obstacle against the ways.
     """
 
     def __init__(self, gen: MoveGenerator) -> None:
@@ -118,24 +128,37 @@ class _BlockersHeuristic:
         self.target_ids = set(gen.targets)
         self.scale = 1.0 / (gen.riddle.size * 100.0)
         self.parent: State | None = None
-        self.parent_ways: dict[int, tuple[frozenset[int], int]] = {}
+        self.parent_ways: dict[int, list[tuple[int, frozenset[int], int]]] = {}
+        r = gen.riddle
+        detours = bool(r.walls) or not is_convex(r.border)
+        self.legs = {
+            i: LegMap(r, t.anchor)
+            for i, t in self.targets
+            if detours and _slides_on_axes(r.pieces[i])
+        }
 
     def expand(self, state: State) -> None:
         self.parent = state
-        self.parent_ways = {i: self.way.blockers(state, i) for i, _ in self.targets}
+        self.parent_ways = {i: self.way.ways(state, i) for i, _ in self.targets}
 
-    def _ways(self, state: State) -> dict[int, tuple[frozenset[int], int]]:
+    def _ways(self, state: State) -> dict[int, list[tuple[int, frozenset[int], int]]]:
         parent = self.parent
         if parent is not None and len(parent) == len(state):
             moved = [k for k in range(len(state)) if state[k] is not parent[k]]
             if len(moved) == 1 and moved[0] not in self.target_ids:
                 k = moved[0]
-                out = {}
-                for i, (pieces, walls) in self.parent_ways.items():
-                    hit = self.way.blocks(state, i, k)
-                    out[i] = ((pieces | {k}) if hit else (pieces - {k}), walls)
-                return out
-        return {i: self.way.blockers(state, i) for i, _ in self.targets}
+                return {
+                    i: [
+                        (
+                            legs,
+                            (pieces | {k}) if self.way.blocks(state, i, k, n) else (pieces - {k}),
+                            walls,
+                        )
+                        for n, (legs, pieces, walls) in enumerate(ways)
+                    ]
+                    for i, ways in self.parent_ways.items()
+                }
+        return {i: self.way.ways(state, i) for i, _ in self.targets}
 
     def __call__(self, state: State) -> float:
         total = 0.0
@@ -147,12 +170,34 @@ class _BlockersHeuristic:
             wrong_angle = t.angle is not None and abs(fold_angle(p.angle - t.angle)) > 1e-7
             if dist <= eps and not wrong_angle:
                 continue
-            total += (1.0 if dist > eps else 0.0) + (1.0 if wrong_angle else 0.0)
+            total += (1.0 if wrong_angle else 0.0) + dist * self.scale
+            if dist <= eps:
+                continue
             if ways is None:
                 ways = self._ways(state)
-            pieces, walls = ways[i]
-            total += len(pieces) + (1.0 if walls else 0.0) + dist * self.scale
+            best = min(
+                legs
+                + sum(1 if self.way.slides_out(state, i, j, n) else 2 for j in pieces)
+                + (1.0 if walls else 0.0)
+                for n, (legs, pieces, walls) in enumerate(ways[i])
+            )
+            leg_map = self.legs.get(i)
+            if leg_map is not None:
+                needed = leg_map(p.x, p.y)
+                if math.isfinite(needed):
+                    best = max(best, needed)
+            total += best
         return total
+
+
+def _slides_on_axes(piece) -> bool:
+    """Whether a piece slides along x and y only, with its anchor on the piece (see LegMap)."""
+    return (
+        piece.can_slide_x
+        and piece.can_slide_y
+        and "xy" not in piece.moves
+        and point_in_polygon(piece.anchor, piece.polygon)
+    )
 
 
 def blockers(gen: MoveGenerator) -> Heuristic:
