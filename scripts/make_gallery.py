@@ -4,8 +4,9 @@
 
 Items: an animation of thesis/obstacles-8 solved by the auto planner (GIF), a
 picture of that solution, the cells of its main piece (Figure 3.1), the
-C-obstacles of its main piece with their ghost planes (Figures 2.x, 5.6), and the
-states pList's search expanded on thesis/obstacles-2.
+C-obstacles of its main piece with their ghost planes (Figures 2.x, 5.6), the
+states pList's search expanded on thesis/obstacles-2, and an animation of each of
+the thesis's four showcase riddles (Figures 1.1 and 6.1) solved by auto.
 """
 
 from __future__ import annotations
@@ -75,12 +76,26 @@ def main() -> None:
         write_picture(search_scene(r2, seen, sol, colour_by="order"), path, width=args.width)
         return f"{path.relative_to(ROOT)} ({len(seen)} expansions, {sol.status})"
 
+    def showcase(name: str) -> Callable[[], str]:
+        def job() -> str:
+            r = load_riddle(name)
+            sol = solve(r, planner="auto")
+            path = out / f"{name.replace('/', '-')}-solution.gif"
+            n = write_animation(
+                path, r, sol, width=args.width // 2, fps=10, seconds_per_move=0.6, hold=1.5
+            )
+            return f"{sol.status}, {len(sol.moves)} moves; {path.relative_to(ROOT)} ({n} frames)"
+
+        return job
+
     timed("solve obstacles-8 (auto)", solve8)
     timed("animation (GIF)", animation)
     timed("solution picture", picture)
     timed("cells of M", cells)
     timed("C-obstacles of M", cobstacle)
     timed("search of plist on obstacles-2", search)
+    for name in ("intro/rings", "intro/boxes", "intro/half-discs", "discussion/spiral"):
+        timed(f"{name} solved and animated", showcase(name))
 
 
 if __name__ == "__main__":

@@ -69,16 +69,19 @@ def test_l_shaped_ways_and_slides_out_of_the_way():
     world = World(riddle)
     way = WayCheck(world, {0: riddle.targets[0]})
     start = riddle.start_state()
-    ((legs, pieces, walls),) = way.ways(start, 0)  # M's target is straight below: one way
-    assert legs == 1 and pieces == {1, 2} and walls == 0
+    ((n, legs, pieces, walls),) = way.ways(start, 0)  # M's target is straight below: one way
+    assert (n, legs, pieces, walls) == (0, 1, {1, 2}, 0)
     # unturned, a half disc cannot leave the channel in one slide; turned at the pocket it can
     assert not way.slides_out(start, 0, 1)
     assert way.slides_out(_after(riddle, ["H1 rot -90", "H1 -y 3.6"]), 0, 1)
-    # in an open box, a target off both axes has two more ways, along the axes
-    box = load_riddle("thesis/obstacles-2")
-    assert [
-        legs for legs, _, _ in WayCheck(World(box), {0: box.targets[0]}).ways(box.start_state(), 0)
-    ] == [1, 2, 2]
+    # a piece that slides along x and y, to a target off both axes: two L-shaped ways
+    box = load_riddle("intro/boxes")
+    ways = WayCheck(World(box), {0: box.targets[0]}).ways(box.start_state(), 0)
+    assert [(n, legs) for n, legs, _, _ in ways] == [(1, 2), (2, 2)]
+    # a piece that moves freely takes the straight way only
+    free = load_riddle("thesis/obstacles-2")
+    ways = WayCheck(World(free), {0: free.targets[0]}).ways(free.start_state(), 0)
+    assert [(n, legs) for n, legs, _, _ in ways] == [(0, 1)]
 
 
 def test_leg_map_counts_the_runs_of_a_winding_corridor():

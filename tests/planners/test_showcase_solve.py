@@ -42,6 +42,6 @@ def test_auto_turns_the_bar_through_every_corner_of_the_spiral():
     turns = [m.degrees for m in sol.moves if m.kind == "rotate"]
     slides = [m for m in sol.moves if m.kind == "translate"]
     assert len(turns) == 8 and len(slides) == 9  # a turn at each of the eight corners
-    # each corner needs a quarter turn (or three: the bar looks the same turned by 180°)
+    # each corner needs a quarter turn, either way (the bar looks the same turned by 180°)
     assert all(abs(a) % 180 == pytest.approx(90.0) for a in turns)
-    assert abs(sum(turns)) >= 720
+    assert sum(abs(a) for a in turns) >= 720

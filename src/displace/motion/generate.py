@@ -313,7 +313,14 @@ class MoveGenerator:
         fixed = not (piece.can_slide_x or piece.can_slide_y)
         if state is not None and ("clear" in model or ("clear-fixed" in model and fixed)):
             out += self._clearing_turns(state, i, ccw, cw)
-        return _unique([a for a in out if abs(a) > tiny], 1e-7)
+        # of two turns to the same angle (+90 and -270), the shorter sweep is kept
+        shortest: dict[float, float] = {}
+        for a in out:
+            if abs(a) > tiny:
+                end = round(fold_angle(pose.angle + a), 7)
+                if end not in shortest or abs(a) < abs(shortest[end]):
+                    shortest[end] = a
+        return _unique(list(shortest.values()), 1e-7)
 
     def _clearing_turns(self, state: State, i: int, ccw: float, cw: float) -> list[float]:
         """Turns of obstacle ``i`` that end its blocking of a targeted piece's way."""

@@ -1,8 +1,9 @@
 """Which objects stand in the way of a targeted piece to its target.
 
 A way is a polyline of the piece's anchor from its pose to its target: the
-straight segment, and — for a piece that slides along x and y — the two
-L-shaped ways along the axes (x first or y first).  Its corridor is the union of
+straight segment, or — for a piece that slides along x and y only, to a target
+off both axes through its anchor — the two L-shaped ways along the axes (x
+first or y first).  Its corridor is the union of
 the convex hulls of each of the piece's parts at the two ends of each leg; an
 object blocks when its interior meets that corridor (separating axes with the
 riddle's tolerance).  The blockers heuristic counts these objects on the best
@@ -19,11 +20,9 @@ Examples
 >>> way = WayCheck(World(r), {0: r.targets[0]})
 >>> sorted(way.blockers(r.start_state(), 0)[0])   # O1 and O2 stand in M's straight way
 [1, 2]
->>> for legs, pieces, walls in way.ways(r.start_state(), 0):   # straight, x first, y first
-...     print(legs, sorted(pieces), walls)
-1 [1, 2] 0
-2 [2] 0
-2 [1] 0
+>>> for n, legs, pieces, walls in way.ways(r.start_state(), 0):   # M moves freely: straight
+...     print(n, legs, sorted(pieces), walls)
+0 1 [1, 2] 0
 """
 
 from __future__ import annotations
@@ -41,9 +40,8 @@ __all__ = ["WayCheck"]
 class WayCheck:
     """Which objects block a targeted piece's ways to its target.
 
-    Way 0 is the straight one; for a piece that slides along x and y but not
-    freely, and whose target is off both axes through its anchor, ways 1 and 2
-    are the L-shaped ones (x first, y first).  Pure Python on a few small
+    Way 0 is the straight one; ways 1 and 2 are the L-shaped ones (x first, y
+    first); :meth:`way_ids` says which a piece takes.  Pure Python on a few small
     polygons beats numpy's call overhead here, and results are cached per pose
     pair, so moving one obstacle re-checks one pair.
     """
@@ -58,7 +56,7 @@ class WayCheck:
         self._walls_cache: dict[tuple, int] = {}
         self._exits: dict[tuple, bool] = {}
         self._travel: dict[tuple, list[float]] = {}
-        self._walls = [_convex_parts_of(w) for w in self.world.walls]
+        self._walls = [_convex_parts_of(w) for w in self.world.static]  # walls and the outside
         self._local = [
             [
                 [(float(x) - p.anchor[0], float(y) - p.anchor[1]) for x, y in part]
@@ -67,15 +65,22 @@ class WayCheck:
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
 
-    def way_count(self, state: State, i: int) -> int:
-        """How many ways piece ``i`` has to its target from ``state`` (0 when it is there)."""
+    def way_ids(self, state: State, i: int) -> tuple[int, ...]:
+        """The ways piece ``i`` takes to its target in fewest moves (none when it is there).
+
+        The straight way (0) when the target lies on an axis through the anchor or
+        the piece moves freely; else, for a piece that slides along x and y, the
+        two L-shaped ways (1: x first, 2: y first).
+        """
         p, t = state[i], self.targets[i]
         vx, vy = t.anchor[0] - p.x, t.anchor[1] - p.y
         if math.hypot(vx, vy) <= self.eps:
-            return 0
+            return ()
         piece = self.world.riddle.pieces[i]
         axial = abs(vx) <= self.eps or abs(vy) <= self.eps
-        return 1 if axial or not (piece.can_slide_x and piece.can_slide_y) else 3
+        if axial or "xy" in piece.moves or not (piece.can_slide_x and piece.can_slide_y):
+            return (0,)
+        return (1, 2)
 
     def _legs(self, state: State, i: int, way: int) -> list[tuple[float, float]]:
         """The anchor's polyline along ``way``: its pose, its corner (L-ways), its target."""
@@ -86,9 +91,9 @@ class WayCheck:
         return [(p.x, p.y), corner, (tx, ty)]
 
     def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple] | None:
-        if way >= self.way_count(state, i):
-            return None
         p = state[i]
+        if math.hypot(self.targets[i].anchor[0] - p.x, self.targets[i].anchor[1] - p.y) <= self.eps:
+            return None
         key = (i, p, way)
         hit = self._corridors.get(key)
         if hit is None:
@@ -145,7 +150,7 @@ class WayCheck:
         return hit
 
     def blockers(self, state: State, i: int, way: int = 0) -> tuple[frozenset[int], int]:
-        """(indices of the pieces in the way, number of wall parts in the way)."""
+        """(indices of the pieces in the way, number of wall parts in it — walls or the outside)."""
         corridor = self._corridor(state, i, way)
         if corridor is None:
             return frozenset(), 0
@@ -194,11 +199,11 @@ class WayCheck:
             self._travel[key] = hit
         return hit
 
-    def ways(self, state: State, i: int) -> list[tuple[int, frozenset[int], int]]:
-        """Every way of piece ``i`` as (its number of legs, the pieces in it, wall parts in it)."""
+    def ways(self, state: State, i: int) -> list[tuple[int, int, frozenset[int], int]]:
+        """Piece ``i``'s ways (:meth:`way_ids`) as (way, legs, pieces in it, wall parts in it)."""
         return [
-            (1 if way == 0 else 2, *self.blockers(state, i, way))
-            for way in range(self.way_count(state, i))
+            (way, 1 if way == 0 else 2, *self.blockers(state, i, way))
+            for way in self.way_ids(state, i)
         ]
 
 

@@ -149,15 +149,17 @@ class Auto(Planner):
             True,
         )
 
-        def lattice() -> Graph:
+        def lattice() -> Graph | None:
             gen = _lattice_model(world)
-            assert gen is not None
-            return Graph(gen, key, 1.0, "moves", node)
+            return None if gen is None else Graph(gen, key, 1.0, "moves", node)
 
-        # later tiers are built only when a search reaches them
-        self.tiers = [graph(coarse), lambda: graph(openings), lambda: graph(MoveModel.rich())]
-        if _has_lattice(riddle):
-            self.tiers.append(lattice)
+        # later tiers are built only when a search reaches them (the lattice may not exist)
+        self.tiers = [
+            graph(coarse),
+            lambda: graph(openings),
+            lambda: graph(MoveModel.rich()),
+            lattice,
+        ]
         return self.tiers[0]
 
     def solve(
@@ -181,7 +183,17 @@ class Auto(Planner):
             tiers = [self.complete]  # an optimal search must see the complete model only
         totals = {"expanded": 0, "generated": 0, "distinct": 0, "seconds": 0.0}
         sol: Solution | None = None
-        for n, tier in enumerate(tiers, 1):
+        n = 0
+        while n < len(tiers):
+            n += 1
+            if n == len(tiers) - 1 and callable(tiers[-1]):
+                # is this the last tier? only if the one after it turns out not to exist
+                last = tiers[-1]()
+                if last is None:
+                    tiers.pop()
+                else:
+                    tiers[-1] = last
+            tier = tiers[n - 1]
             if callable(tier):
                 tier = tiers[n - 1] = tier()
             nodes = None if budget.nodes is None else max(budget.nodes - totals["expanded"], 0)

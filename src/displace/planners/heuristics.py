@@ -15,7 +15,7 @@ its kernel view and its targets) and returns ``h(state) -> float``:
   the cheapest of its ways there (straight, or L-shaped along the axes for a
   piece that slides along x and y): one move per leg, plus one for every piece
   that blocks that way (every blocking piece must move at least once), plus one
-  if a wall blocks it (a detour); one more if its angle is wrong; a small
+  if a wall or the border blocks it (a detour); one more if its angle is wrong; a small
   tie-break by distance.  It counts exactly the moves the thesis's heuristic
   cannot see: those of the obstacles.
 
@@ -111,13 +111,14 @@ class _BlockersHeuristic:
     """Ours: moves still needed by the targeted pieces and by what blocks their way.
 
     Each way of a targeted piece to its target (:class:`~displace.motion.way.WayCheck`:
-    the straight one and, for a piece that slides along x and y, the two L-shaped
-    ones) costs one move per leg, one per piece in it (two if the walls leave it
-    no single slide out of the way) and one more if a wall is in it; the estimate takes the cheapest way, and at least the fewest axis-parallel
-    legs the walls leave its anchor (:class:`~displace.planners.legs.LegMap`, for
-    a piece that slides along x and y only, when the walls or a non-convex border
-    can force detours).  Evaluated incrementally: the search
-    announces the state it expands (:meth:`expand`), and a child that differs
+    the straight one, or for a piece that slides along x and y only the two
+    L-shaped ones) costs one move per leg, one per piece in it (two if the walls
+    leave it no single slide out of the way) and one more if a wall or the border
+    is in it; the estimate takes the cheapest way, and at least the fewest
+    axis-parallel legs the walls leave its anchor
+    (:class:`~displace.planners.legs.LegMap`, when walls or a non-convex border
+    can force detours).  Evaluated incrementally: the search announces the state
+    it expands (:meth:`expand`), and a child that differs
     from it in one obstacle only re-checks that obstacle against the ways.
     """
 
@@ -128,9 +129,11 @@ class _BlockersHeuristic:
         self.target_ids = set(gen.targets)
         self.scale = 1.0 / (gen.riddle.size * 100.0)
         self.parent: State | None = None
-        self.parent_ways: dict[int, list[tuple[int, frozenset[int], int]]] = {}
+        self.parent_ways: dict[int, list[tuple[int, int, frozenset[int], int]]] = {}
         r = gen.riddle
         detours = bool(r.walls) or not is_convex(r.border)
+        #: walls or a non-convex border may pin a piece in the way (an open box hardly does)
+        self.pinning = detours
         self.legs = {
             i: LegMap(r, t.anchor)
             for i, t in self.targets
@@ -141,7 +144,7 @@ class _BlockersHeuristic:
         self.parent = state
         self.parent_ways = {i: self.way.ways(state, i) for i, _ in self.targets}
 
-    def _ways(self, state: State) -> dict[int, list[tuple[int, frozenset[int], int]]]:
+    def _ways(self, state: State) -> dict[int, list[tuple[int, int, frozenset[int], int]]]:
         parent = self.parent
         if parent is not None and len(parent) == len(state):
             moved = [k for k in range(len(state)) if state[k] is not parent[k]]
@@ -150,15 +153,22 @@ class _BlockersHeuristic:
                 return {
                     i: [
                         (
+                            n,
                             legs,
                             (pieces | {k}) if self.way.blocks(state, i, k, n) else (pieces - {k}),
                             walls,
                         )
-                        for n, (legs, pieces, walls) in enumerate(ways)
+                        for n, legs, pieces, walls in ways
                     ]
                     for i, ways in self.parent_ways.items()
                 }
         return {i: self.way.ways(state, i) for i, _ in self.targets}
+
+    def _moves_to_clear(self, state: State, i: int, way: int, pieces: frozenset[int]) -> int:
+        """One move per piece in the way, two for one the walls pin in it (see ``pinning``)."""
+        if not self.pinning:
+            return len(pieces)
+        return sum(1 if self.way.slides_out(state, i, j, way) else 2 for j in pieces)
 
     def __call__(self, state: State) -> float:
         total = 0.0
@@ -176,10 +186,8 @@ class _BlockersHeuristic:
             if ways is None:
                 ways = self._ways(state)
             best = min(
-                legs
-                + sum(1 if self.way.slides_out(state, i, j, n) else 2 for j in pieces)
-                + (1.0 if walls else 0.0)
-                for n, (legs, pieces, walls) in enumerate(ways[i])
+                legs + self._moves_to_clear(state, i, n, pieces) + (1.0 if walls else 0.0)
+                for n, legs, pieces, walls in ways[i]
             )
             leg_map = self.legs.get(i)
             if leg_map is not None:

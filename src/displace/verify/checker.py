@@ -21,6 +21,7 @@ from collections.abc import Sequence
 
 import numpy as np
 import shapely
+from numpy.typing import NDArray
 
 from ..exceptions import InvalidMoveError, VerificationError
 from ..model.pose import Pose
@@ -87,6 +88,32 @@ class _Replay:
         pieces = self.riddle.pieces
         return [(pieces[j].id, s) for j, s in enumerate(self.shapes) if j != i and j > skip]
 
+    def _within_reach(self, i: int, parts: Parts, centre: tuple[float, float]) -> NDArray[np.bool_]:
+        """Which parts of piece ``i`` may meet an obstacle or the border while turning about ``centre``.
+
+        A turn keeps every point at its distance from the centre, so a part whose
+        range of distances is apart (by more than the tolerance) from every
+        obstacle's, and that stays inside the largest disc about the centre within
+        the border, cannot hit anything at any angle: its sweep need not be built.
+        """
+        c = shapely.Point(centre)
+        eps = self.scene.eps
+        polys = shapely.polygons(parts)
+        lo = shapely.distance(c, polys)
+        hi = np.sqrt(((parts - np.asarray(centre)) ** 2).sum(axis=-1)).max(axis=1)
+        obstacles = [*self.scene.walls, *(poly for _, poly in self._others(i))]
+        near = np.zeros(len(parts), dtype=bool)
+        for obstacle in obstacles:
+            o_lo = shapely.distance(c, obstacle)
+            o_hi = float(
+                np.sqrt(((shapely.get_coordinates(obstacle) - centre) ** 2).sum(axis=1)).max()
+            )
+            near |= (lo <= o_hi + eps) & (hi >= o_lo - eps)
+        border = self.scene.border
+        room = shapely.distance(c, border.exterior) if shapely.contains(border, c) else 0.0
+        near |= hi >= room - eps
+        return near
+
     def start_problems(self) -> list[str]:
         """Overlaps and border violations in the current (start) state."""
         out = []
@@ -115,9 +142,15 @@ class _Replay:
         if isinstance(move, Translate):
             region, verb = slide_hulls(parts, move.dx, move.dy), "sweeps into"
         else:
-            region = turn_hulls(parts, (pose.x, pose.y), move.degrees, self.scene.eps)
+            # parts whose distances from the centre no obstacle shares cannot meet one
+            near = self._within_reach(i, parts, (pose.x, pose.y))
+            region = (
+                turn_hulls(parts[near], (pose.x, pose.y), move.degrees, self.scene.eps)
+                if near.any()
+                else None
+            )
             verb = "turns into"
-        hits = self.scene.hits(region, self._others(i), self.perimeter[i])
+        hits = [] if region is None else self.scene.hits(region, self._others(i), self.perimeter[i])
         if hits:
             return [f"{piece.id} {'leaves' if h.kind == 'border' else verb} {h}" for h in hits]
         new = move.apply(pose)
