@@ -97,3 +97,15 @@ def test_rectangle_turn_matches_dense_sampling(c, h, wall, degrees):
     event(f"expected valid: {bool(gap > 0.01)}")
     report = verify_moves(r, [Rotate("P", degrees)])
     assert report.valid is bool(gap > 0.01), report.problems
+
+
+def test_a_turn_about_a_far_anchor_meets_what_lies_on_its_orbit():
+    # the piece circles the anchor (10, 10) at radius 5; a wall sits halfway round
+    piece = box(14.5, 9.5, 15.5, 10.5)
+    on_orbit = box(4.5, 9.5, 5.5, 10.5)
+    off_orbit = box(9.5, 9.5, 10.5, 10.5)  # at the centre: no point of the piece comes near
+    p = Piece("P", "main", piece, (10.0, 10.0), 0.0, frozenset({"rotate"}))
+    for wall, valid in ((on_orbit, False), (off_orbit, True)):
+        r = Riddle("orbit", box(0, 0, 20, 20), (p,), (), (Wall("W", wall),))
+        assert verify_moves(r, [Rotate("P", 270.0)]).valid is valid
+        assert verify_moves(r, [Rotate("P", 90.0)]).valid  # a quarter turn stays clear of both
