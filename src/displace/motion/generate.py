@@ -330,18 +330,14 @@ class MoveGenerator:
         if not blocked:
             return []
         step = max(self.riddle.rotation_step, 5.0)
-        pose = state[i]
         out = []
         for sense, free in ((1.0, ccw), (-1.0, cw)):
-            a = step
-            while a <= min(free, 360.0):
-                turned = _replace(
-                    state, i, Pose(pose.x, pose.y, fold_angle(pose.angle + sense * a))
-                )
-                if not any(self.way.blocks(turned, k, i) for k in blocked):
-                    out.append(sense * a)
-                    break
-                a += step
+            turns = sense * step * np.arange(1, int(min(free, 360.0) / step + 1e-9) + 1)
+            still = np.zeros(len(turns), dtype=bool)
+            for k in blocked:
+                still |= self.way.blocks_turned(state, k, i, turns)
+            if (~still).any():
+                out.append(float(turns[np.argmin(still)]))
         return out
 
     # ------------------------------------------------------------- successors

@@ -29,8 +29,12 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Sequence
+
+import numpy as np
 
 from ..geometry.batch import Scene
+from ..geometry.packed import edge_normals, pack, sat_depth
 from ..model.riddle import Target
 from .world import State, World
 
@@ -50,7 +54,7 @@ class WayCheck:
         self.world = world
         self.targets = targets
         self.eps = world.eps
-        self._corridors: dict[tuple, tuple[list, tuple]] = {}
+        self._corridors: dict[tuple, tuple[list, tuple, tuple]] = {}
         self._bodies: dict[tuple, tuple[list, tuple]] = {}
         self._pairs: dict[tuple, bool] = {}
         self._walls_cache: dict[tuple, int] = {}
@@ -64,6 +68,7 @@ class WayCheck:
             ]
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
+        self._packed_local = [pack(parts)[0] for parts in self._local]
 
     def way_ids(self, state: State, i: int) -> tuple[int, ...]:
         """The ways piece ``i`` takes to its target in fewest moves (none when it is there).
@@ -90,7 +95,7 @@ class WayCheck:
         corner = (tx, p.y) if way == 1 else (p.x, ty)
         return [(p.x, p.y), corner, (tx, ty)]
 
-    def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple] | None:
+    def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple, tuple] | None:
         p = state[i]
         if math.hypot(self.targets[i].anchor[0] - p.x, self.targets[i].anchor[1] - p.y) <= self.eps:
             return None
@@ -108,7 +113,8 @@ class WayCheck:
                     ends += [(x + bx - p.x, y + by - p.y) for x, y in pts]
                     hull = _hull(ends)
                     parts.append((hull, _normals(hull)))
-            hit = (parts, _bbox([q for hull, _ in parts for q in hull]))
+            packed = pack([hull for hull, _ in parts])
+            hit = (parts, _bbox([q for hull, _ in parts for q in hull]), packed)
             if len(self._corridors) > 100_000:
                 self._corridors.clear()
             self._corridors[key] = hit
@@ -161,6 +167,30 @@ class WayCheck:
             walls = sum(_meets(corridor, w, self.eps) for w in self._walls)
             self._walls_cache[key] = walls
         return pieces, walls
+
+    def blocks_turned(self, state: State, i: int, j: int, turns: Sequence[float]) -> np.ndarray:
+        """For each turn (degrees) of piece ``j`` about its anchor, whether it still blocks way 0 of ``i``.
+
+        One vectorised separating-axes test over all the turns at once (the
+        scan of the ``clear`` rotations).
+        """
+        corridor = self._corridor(state, i, 0)
+        if corridor is None or not len(turns):
+            return np.zeros(len(turns), dtype=bool)
+        cv, cn = corridor[2]
+        piece, pose = self.world.riddle.pieces[j], state[j]
+        local = self._packed_local[j]
+        theta = np.radians(pose.angle - piece.angle + np.asarray(turns, dtype=float))
+        c, s = np.cos(theta)[:, None, None], np.sin(theta)[:, None, None]
+        x, y = local[None, ..., 0], local[None, ..., 1]
+        verts = np.stack([pose.x + c * x - s * y, pose.y + s * x + c * y], axis=-1)
+        lead = (len(turns), len(local), len(cv))
+        va = np.broadcast_to(verts[:, :, None], (*lead, *verts.shape[2:]))
+        na = np.broadcast_to(edge_normals(verts)[:, :, None], va.shape)
+        vb = np.broadcast_to(cv[None, None], (*lead, *cv.shape[1:]))
+        nb = np.broadcast_to(cn[None, None], vb.shape)
+        depth = sat_depth(va, na, vb, nb)
+        return (depth > self.eps).any(axis=(1, 2))
 
     def slides_out(self, state: State, i: int, j: int, way: int = 0) -> bool:
         """Whether piece ``j`` can leave way ``way`` of piece ``i`` in one straight slide.
@@ -281,7 +311,7 @@ def _normals(poly: list[tuple[float, float]]) -> list[tuple[float, float]]:
 
 def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -> bool:
     """Whether any corridor part and any body part overlap deeper than ``eps``."""
-    parts_a, (ax0, ay0, ax1, ay1) = corridor
+    parts_a, (ax0, ay0, ax1, ay1) = corridor[:2]
     parts_b, (bx0, by0, bx1, by1) = body
     if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
         return False
