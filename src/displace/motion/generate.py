@@ -295,10 +295,10 @@ class MoveGenerator:
             out += [a for a, free in ((ccw, ccw), (-cw, cw)) if math.isfinite(free)]
         if "target" in model and i in self.targets and self.targets[i].angle is not None:
             delta = (self.targets[i].angle - pose.angle) % 360.0
-            for a in (delta, delta - 360.0):
-                free = ccw if a > 0 else cw
-                if tiny < abs(a) <= free + tiny:
-                    out.append(a)
+            if 1e-7 < delta < 360.0 - 1e-7:  # not there yet (a full turn would change nothing)
+                for a in (delta, delta - 360.0):
+                    if abs(a) <= (ccw if a > 0 else cw) + tiny:
+                        out.append(a)
         if "align" in model:
             current = self._edge_angles[i] + (pose.angle - self.riddle.pieces[i].angle)
             up = (-current) % 90.0
