@@ -565,7 +565,10 @@ def bench_thesis(
     ] = None,
     riddles: Annotated[
         list[str] | None,
-        typer.Option(help="Riddle names (default: the thesis's); 'all' adds every bundled one."),
+        typer.Option(
+            help="Riddle names (default: the thesis's); 'showcase' the four of Figures 1.1 "
+            "and 6.1; 'all' every bundled one."
+        ),
     ] = None,
     override: Annotated[
         list[str] | None,

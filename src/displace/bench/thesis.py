@@ -129,8 +129,12 @@ COLUMNS = (
 def resolve_riddles(spec: Sequence[str] | None) -> list[str]:
     """Riddle names from a command line: default the thesis's; ``all`` adds every bundled one.
 
+    ``showcase`` stands for the thesis's four showcase riddles (its Figures 1.1 and 6.1).
+
     >>> resolve_riddles(["obstacles-2"])
     ['thesis/obstacles-2']
+    >>> resolve_riddles(["showcase"])
+    ['discussion/spiral', 'intro/boxes', 'intro/half-discs', 'intro/rings']
     >>> len(resolve_riddles(["all"])) >= len(THESIS_RIDDLES)
     True
     """
@@ -148,6 +152,8 @@ def resolve_riddles(spec: Sequence[str] | None) -> list[str]:
                 picked = list(THESIS_RIDDLES) + sorted(extra)
             elif s == "thesis":
                 picked = list(THESIS_RIDDLES)
+            elif s == "showcase":
+                picked = sorted(n for n in names if n.split("/")[0] in ("intro", "discussion"))
             elif s in names or Path(s).exists():
                 picked = [s]
             elif f"thesis/{s}" in names:
