@@ -54,7 +54,8 @@ class WayCheck:
         self.world = world
         self.targets = targets
         self.eps = world.eps
-        self._corridors: dict[tuple, tuple[list, tuple, tuple]] = {}
+        self._corridors: dict[tuple, tuple[list, tuple]] = {}
+        self._packed: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
         self._bodies: dict[tuple, tuple[list, tuple]] = {}
         self._pairs: dict[tuple, bool] = {}
         self._walls_cache: dict[tuple, int] = {}
@@ -95,7 +96,7 @@ class WayCheck:
         corner = (tx, p.y) if way == 1 else (p.x, ty)
         return [(p.x, p.y), corner, (tx, ty)]
 
-    def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple, tuple] | None:
+    def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple] | None:
         p = state[i]
         if math.hypot(self.targets[i].anchor[0] - p.x, self.targets[i].anchor[1] - p.y) <= self.eps:
             return None
@@ -112,9 +113,9 @@ class WayCheck:
                     ends = [(x + ax - p.x, y + ay - p.y) for x, y in pts]
                     ends += [(x + bx - p.x, y + by - p.y) for x, y in pts]
                     hull = _hull(ends)
-                    parts.append((hull, _normals(hull)))
-            packed = pack([hull for hull, _ in parts])
-            hit = (parts, _bbox([q for hull, _ in parts for q in hull]), packed)
+                    normals = _normals(hull)
+                    parts.append((hull, normals, _extents(hull, normals)))
+            hit = (parts, _bbox([q for hull, _, _ in parts for q in hull]))
             if len(self._corridors) > 100_000:
                 self._corridors.clear()
             self._corridors[key] = hit
@@ -177,7 +178,13 @@ class WayCheck:
         corridor = self._corridor(state, i, 0)
         if corridor is None or not len(turns):
             return np.zeros(len(turns), dtype=bool)
-        cv, cn = corridor[2]
+        key = (i, state[i])
+        packed = self._packed.get(key)
+        if packed is None:
+            if len(self._packed) > 10_000:
+                self._packed.clear()
+            packed = self._packed[key] = pack([hull for hull, _, _ in corridor[0]])
+        cv, cn = packed
         piece, pose = self.world.riddle.pieces[j], state[j]
         local = self._packed_local[j]
         theta = np.radians(pose.angle - piece.angle + np.asarray(turns, dtype=float))
@@ -249,7 +256,7 @@ def _leave_distance(corridor: list, body: list, axis: int, sign: float, eps: flo
         b_lo = min(q[across] for q in pts)
         b_hi = max(q[across] for q in pts)
         b_back = min(sign * q[axis] for q in pts)
-        for hull, _ in corridor:
+        for hull, _, _ in corridor:
             if (
                 min(b_hi, max(q[across] for q in hull)) - max(b_lo, min(q[across] for q in hull))
                 <= eps
@@ -311,25 +318,39 @@ def _normals(poly: list[tuple[float, float]]) -> list[tuple[float, float]]:
 
 def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -> bool:
     """Whether any corridor part and any body part overlap deeper than ``eps``."""
-    parts_a, (ax0, ay0, ax1, ay1) = corridor[:2]
+    parts_a, (ax0, ay0, ax1, ay1) = corridor
     parts_b, (bx0, by0, bx1, by1) = body
     if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
         return False
-    boxes_a = [_bbox(pa) for pa, _ in parts_a] if len(parts_a) > 1 else [(ax0, ay0, ax1, ay1)]
+    boxes_a = [_bbox(pa) for pa, _, _ in parts_a] if len(parts_a) > 1 else [(ax0, ay0, ax1, ay1)]
     for part in parts_b:
         bx0, by0, bx1, by1 = _bbox(part[0]) if len(parts_b) > 1 else (bx0, by0, bx1, by1)
-        for (pa, na), (ax0, ay0, ax1, ay1) in zip(parts_a, boxes_a, strict=True):
+        for (pa, na, ea), (ax0, ay0, ax1, ay1) in zip(parts_a, boxes_a, strict=True):
             if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
                 continue
             if part[1] is None:
                 part[1] = _normals(part[0])
-            if _sat_overlap(pa, na, part[0], part[1], eps):
+            if _sat_overlap(pa, na, ea, part[0], part[1], eps):
                 return True
     return False
 
 
-def _sat_overlap(pa: list, na: list, pb: list, nb: list, eps: float) -> bool:
-    for nx, ny in na + nb:
+def _extents(poly: list, normals: list) -> list[tuple[float, float]]:
+    """The polygon's (min, max) projection on each of the axes."""
+    out = []
+    for nx, ny in normals:
+        proj = [nx * x + ny * y for x, y in poly]
+        out.append((min(proj), max(proj)))
+    return out
+
+
+def _sat_overlap(pa: list, na: list, ea: list, pb: list, nb: list, eps: float) -> bool:
+    """Separating axes; ``ea`` holds A's own extents on its axes ``na`` (computed once)."""
+    for (nx, ny), (a_lo, a_hi) in zip(na, ea, strict=True):
+        b = [nx * x + ny * y for x, y in pb]
+        if min(a_hi, max(b)) - max(a_lo, min(b)) <= eps:
+            return False
+    for nx, ny in nb:
         a = [nx * x + ny * y for x, y in pa]
         b = [nx * x + ny * y for x, y in pb]
         if min(max(a), max(b)) - max(min(a), min(b)) <= eps:
