@@ -62,7 +62,7 @@ _PARALLEL = 1e-12
 _MAX_BITS = 2_000_000
 _MAX_MEMO = 300_000
 _MAX_GROUPS = 500_000
-_MAX_LAYOUTS = 4096
+_MAX_LAYOUTS = 1024
 
 
 class CObstacles:
@@ -269,12 +269,20 @@ class _Table:
     either changes both, so one lookup serves both.
     """
 
-    __slots__ = ("entries", "get", "lines", "reverse")
+    __slots__ = ("cells", "entries", "get", "lines", "reverse")
 
     def __init__(self, lines: _Lines, reverse: _Lines | None = None) -> None:
         self.lines, self.reverse = lines, reverse
         self.entries: dict[tuple[float, float], Hashable] = {}
         self.get = self.entries.get
+        #: each distinct entry once: the lines cut the plane into few cells, so many
+        #: offsets share an entry (less memory, and keys that share their parts)
+        self.cells: dict[Hashable, Hashable] = {}
+
+    def add(self, offset: tuple[float, float], entry: Hashable) -> Hashable:
+        """Store ``entry`` at ``offset``, as the one copy of equal entries; return that copy."""
+        entry = self.entries[offset] = self.cells.setdefault(entry, entry)
+        return entry
 
 
 class PListKey:
@@ -335,14 +343,12 @@ class PListKey:
 
     def _static_bits(self, table: _Table, x: float, y: float) -> Hashable:
         self._bound()
-        bits = table.entries[(x, y)] = table.lines.bits(x, y)
-        return bits
+        return table.add((x, y), table.lines.bits(x, y))
 
     def _pair_bits(self, table: _Table, dx: float, dy: float, rx: float, ry: float) -> tuple:
         """Entries of ``table`` at offset ``(dx, dy)`` = ``a - b``; ``(rx, ry)`` = ``b - a``."""
         self._bound()
-        both = table.entries[(dx, dy)] = (table.lines.bits(dx, dy), table.reverse.bits(rx, ry))
-        return both
+        return table.add((dx, dy), (table.lines.bits(dx, dy), table.reverse.bits(rx, ry)))
 
     def _bound(self) -> None:
         """Keep the tables under :data:`_MAX_BITS` entries in all."""
@@ -350,6 +356,7 @@ class PListKey:
         if self._count > _MAX_BITS:
             for table in self._tables.values():
                 table.entries.clear()
+                table.cells.clear()
             self._count = 1
 
     def __call__(self, state: State) -> Hashable:
