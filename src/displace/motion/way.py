@@ -35,6 +35,7 @@ import numpy as np
 
 from ..geometry.batch import Scene
 from ..geometry.packed import edge_normals, pack, sat_depth
+from ..geometry.polygon import is_convex, signed_area
 from ..model.riddle import Target
 from .world import State, World
 
@@ -61,7 +62,11 @@ class WayCheck:
         self._walls_cache: dict[tuple, int] = {}
         self._exits: dict[tuple, bool] = {}
         self._travel: dict[tuple, list[float]] = {}
-        self._walls = [_convex_parts_of(w) for w in self.world.static]  # walls and the outside
+        # the outside of a convex border is tested edge by edge, of any other as wall parts
+        border = world.riddle.border
+        self._border_planes = _inward_planes(border) if is_convex(border) else None
+        outside = () if self._border_planes is not None else world.static[len(world.walls) :]
+        self._walls = [_convex_parts_of(w) for w in (*world.walls, *outside)]
         self._local = [
             [
                 [(float(x) - p.anchor[0], float(y) - p.anchor[1]) for x, y in part]
@@ -70,6 +75,9 @@ class WayCheck:
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
         self._packed_local = [pack(parts)[0] for parts in self._local]
+        self._reach = [
+            max(math.hypot(x, y) for part in parts for x, y in part) for parts in self._local
+        ]
 
     def way_ids(self, state: State, i: int) -> tuple[int, ...]:
         """The ways piece ``i`` takes to its target in fewest moves (none when it is there).
@@ -150,7 +158,12 @@ class WayCheck:
         key = (i, state[i], way, j, state[j])
         hit = self._pairs.get(key)
         if hit is None:
-            hit = _meets(corridor, self._body(j, state[j]), self.eps)
+            # the disc about the anchor that holds the piece at any angle: a cheap first test
+            q, r, (x0, y0, x1, y1) = state[j], self._reach[j] + self.eps, corridor[1]
+            if q.x + r <= x0 or q.x - r >= x1 or q.y + r <= y0 or q.y - r >= y1:
+                hit = False
+            else:
+                hit = _meets(corridor, self._body(j, q), self.eps)
             if len(self._pairs) > 500_000:
                 self._pairs.clear()
             self._pairs[key] = hit
@@ -166,6 +179,8 @@ class WayCheck:
         walls = self._walls_cache.get(key)
         if walls is None:
             walls = sum(_meets(corridor, w, self.eps) for w in self._walls)
+            if self._border_planes is not None:  # a convex border: stay inside its edges
+                walls += _leaves(corridor, self._border_planes, self.eps)
             self._walls_cache[key] = walls
         return pieces, walls
 
@@ -333,6 +348,29 @@ def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -
             if _sat_overlap(pa, na, ea, part[0], part[1], eps):
                 return True
     return False
+
+
+def _inward_planes(polygon) -> list[tuple[float, float, float]]:
+    """Each edge of a convex polygon as ``(nx, ny, c)``: points inside have ``nx·x + ny·y >= c``."""
+    pts = [(float(x), float(y)) for x, y in polygon]
+    if signed_area(pts) < 0:
+        pts.reverse()
+    out = []
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1], strict=True):
+        length = math.hypot(x1 - x0, y1 - y0)
+        if length > 0:
+            nx, ny = (y0 - y1) / length, (x1 - x0) / length
+            out.append((nx, ny, nx * x0 + ny * y0))
+    return out
+
+
+def _leaves(corridor: tuple[list, tuple], planes: list, eps: float) -> int:
+    """1 when a corridor part reaches deeper than ``eps`` outside the convex border, else 0."""
+    for hull, _, _ in corridor[0]:
+        for nx, ny, c in planes:
+            if min(nx * x + ny * y for x, y in hull) < c - eps:
+                return 1
+    return 0
 
 
 def _extents(poly: list, normals: list) -> list[tuple[float, float]]:
