@@ -18,12 +18,15 @@ TABLES = [
     "thesis/obstacles-8",
     "thesis/counterheuristic",
 ]
-#: pList reproduces the thesis's slowness (ghost planes); these stay quick enough for CI,
-#: the rest are in the benchmark (benchmarks/bench_thesis.py)
+#: pList reproduces the thesis's slowness (ghost planes); these take at most ~10 s each,
+#: obstacles-8 (about a minute) is in the benchmark (`displace bench thesis --planners plist`)
 PLIST_QUICK = [
     "thesis/rotation",
     "thesis/translation",
     "thesis/obstacles-2",
+    "thesis/obstacles-4",
+    "thesis/obstacles-6",
+    "thesis/obstacles-12",
     "thesis/counterheuristic",
 ]
 CASES = (
