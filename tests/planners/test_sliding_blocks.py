@@ -224,3 +224,17 @@ def test_klotski_full_breadth_first_search():
     _gen, successors, key = _graph(r)
     full = bfs(r.start_state(), successors, lambda s: False, key=key)
     assert full.status.name == "EXHAUSTED" and full.stats.expanded == 25955
+
+
+def test_sliding_blocks_in_an_odd_box_take_the_tiers_but_bfs_sees_the_lattice_only():
+    from displace.planners.auto import Auto, is_sliding_block
+    from displace.search import Budget
+
+    riddle = load_riddle("intro/boxes")  # rectangles, but the box has a chimney
+    assert is_sliding_block(riddle)
+    planner = Auto(riddle)
+    assert planner.default_search == "wastar"
+    assert planner.solve().status == "solved"
+    bfs = planner.solve(search="bfs", budget=Budget(nodes=50))
+    assert bfs.status == "gave_up" and bfs.stats["tiers"] == 1
+    assert "every lattice point" in bfs.model

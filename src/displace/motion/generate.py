@@ -278,7 +278,7 @@ class MoveGenerator:
 
     @cached_property
     def way(self) -> WayCheck:
-        """The straight ways of the targeted pieces (shared with the blockers heuristic)."""
+        """The ways of the targeted pieces to their targets (shared with the blockers heuristic)."""
         return WayCheck(self.world, self.targets)
 
     def _rotation_stops(

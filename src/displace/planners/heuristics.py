@@ -40,6 +40,7 @@ import numpy as np
 
 from ..geometry.polygon import is_convex
 from ..geometry.predicates import point_in_polygon
+from ..model.riddle import Piece
 from ..motion.generate import MoveGenerator, fold_angle
 from ..motion.world import State
 from .legs import LegMap
@@ -131,13 +132,12 @@ class _BlockersHeuristic:
         self.parent: State | None = None
         self.parent_ways: dict[int, list[tuple[int, int, frozenset[int], int]]] = {}
         r = gen.riddle
-        detours = bool(r.walls) or not is_convex(r.border)
-        #: walls or a non-convex border may pin a piece in the way (an open box hardly does)
-        self.pinning = detours
+        #: walls or a non-convex border can force detours and pin a piece in the way
+        self.detours = bool(r.walls) or not is_convex(r.border)
         self.legs = {
             i: LegMap(r, t.anchor)
             for i, t in self.targets
-            if detours and _slides_on_axes(r.pieces[i])
+            if self.detours and _slides_on_axes(r.pieces[i])
         }
 
     def expand(self, state: State) -> None:
@@ -165,8 +165,8 @@ class _BlockersHeuristic:
         return {i: self.way.ways(state, i) for i, _ in self.targets}
 
     def _moves_to_clear(self, state: State, i: int, way: int, pieces: frozenset[int]) -> int:
-        """One move per piece in the way, two for one the walls pin in it (see ``pinning``)."""
-        if not self.pinning:
+        """One move per piece in the way, two for one the walls pin in it (see ``detours``)."""
+        if not self.detours:
             return len(pieces)
         return sum(1 if self.way.slides_out(state, i, j, way) else 2 for j in pieces)
 
@@ -198,7 +198,7 @@ class _BlockersHeuristic:
         return total
 
 
-def _slides_on_axes(piece) -> bool:
+def _slides_on_axes(piece: Piece) -> bool:
     """Whether a piece slides along x and y only, with its anchor on the piece (see LegMap)."""
     return (
         piece.can_slide_x
