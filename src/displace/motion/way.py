@@ -121,7 +121,7 @@ class WayCheck:
                     ends = [(x + ax - p.x, y + ay - p.y) for x, y in pts]
                     ends += [(x + bx - p.x, y + by - p.y) for x, y in pts]
                     hull = _hull(ends)
-                    normals = _normals(hull)
+                    normals = _oblique_normals(hull)
                     parts.append((hull, normals, _extents(hull, normals)))
             hit = (parts, _bbox([q for hull, _, _ in parts for q in hull]))
             if len(self._corridors) > 100_000:
@@ -285,7 +285,7 @@ def _convex_parts_of(shape) -> tuple[list, tuple]:
     parts = []
     for part in shape.parts:
         pts = [(float(x), float(y)) for x, y in part]
-        parts.append([pts, _normals(pts)])
+        parts.append([pts, _oblique_normals(pts)])
     return parts, shape.bounds
 
 
@@ -320,14 +320,20 @@ def _hull(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
     return lower[:-1] + upper[:-1]
 
 
-def _normals(poly: list[tuple[float, float]]) -> list[tuple[float, float]]:
+def _oblique_normals(poly: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The polygon's edge normals that are not along an axis.
+
+    :func:`_meets` tests the parts' bounding boxes first, which is the separating
+    axes test on x and y: those axes need not be tried again.
+    """
     out = []
     n = len(poly)
     for k in range(n):
         (x0, y0), (x1, y1) = poly[k], poly[(k + 1) % n]
+        if x0 == x1 or y0 == y1:
+            continue
         length = math.hypot(x1 - x0, y1 - y0)
-        if length > 0:
-            out.append(((y1 - y0) / length, (x0 - x1) / length))
+        out.append(((y1 - y0) / length, (x0 - x1) / length))
     return out
 
 
@@ -344,7 +350,7 @@ def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -
             if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
                 continue
             if part[1] is None:
-                part[1] = _normals(part[0])
+                part[1] = _oblique_normals(part[0])
             if _sat_overlap(pa, na, ea, part[0], part[1], eps):
                 return True
     return False
