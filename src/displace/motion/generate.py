@@ -330,14 +330,18 @@ class MoveGenerator:
         if not blocked:
             return []
         step = max(self.riddle.rotation_step, 5.0)
+        senses = [
+            sense * step * np.arange(1, int(min(free, 360.0) / step + 1e-9) + 1)
+            for sense, free in ((1.0, ccw), (-1.0, cw))
+        ]
+        turns = np.concatenate(senses)
+        still = np.zeros(len(turns), dtype=bool)
+        for k in blocked:  # one vectorised scan over both senses
+            still |= self.way.blocks_turned(state, k, i, turns)
         out = []
-        for sense, free in ((1.0, ccw), (-1.0, cw)):
-            turns = sense * step * np.arange(1, int(min(free, 360.0) / step + 1e-9) + 1)
-            still = np.zeros(len(turns), dtype=bool)
-            for k in blocked:
-                still |= self.way.blocks_turned(state, k, i, turns)
-            if (~still).any():
-                out.append(float(turns[np.argmin(still)]))
+        for part, free_of in zip(senses, np.split(~still, [len(senses[0])]), strict=True):
+            if free_of.any():
+                out.append(float(part[np.argmax(free_of)]))
         return out
 
     # ------------------------------------------------------------- successors
