@@ -185,10 +185,15 @@ class _BlockersHeuristic:
                 continue
             if ways is None:
                 ways = self._ways(state)
-            best = min(
-                legs + self._moves_to_clear(state, i, n, pieces) + (1.0 if walls else 0.0)
+            # cheapest way; a way whose lower bound (one move per blocker) is no better is skipped
+            best = math.inf
+            for low, n, pieces in sorted(
+                (legs + len(pieces) + (1.0 if walls else 0.0), n, pieces)
                 for n, legs, pieces, walls in ways[i]
-            )
+            ):
+                if low >= best:
+                    break
+                best = min(best, low + self._moves_to_clear(state, i, n, pieces) - len(pieces))
             leg_map = self.legs.get(i)
             if leg_map is not None:
                 needed = leg_map(p.x, p.y)
