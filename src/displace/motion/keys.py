@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Hashable
 
+from ..model.pose import Pose
 from ..model.riddle import Riddle
 from .world import State
 
@@ -48,15 +49,22 @@ class StateKey:
             )
             classes[(shape, round(p.angle % 360.0, 6), tuple(sorted(p.moves)))].append(i)
         self.groups = tuple(tuple(v) for v in classes.values() if len(v) > 1)
+        self._turn = round(360.0 / self.angle_quantum)
+        self._memo: dict[Pose, tuple[int, int, int]] = {}  # a search meets the same poses often
         self.singles = tuple(v[0] for v in classes.values() if len(v) == 1)
 
     def _pose_key(self, state: State, i: int) -> tuple[int, int, int]:
         p = state[i]
-        return (
-            round(p.x / self.quantum),
-            round(p.y / self.quantum),
-            round((p.angle % 360.0) / self.angle_quantum) % round(360.0 / self.angle_quantum),
-        )
+        hit = self._memo.get(p)
+        if hit is None:
+            if len(self._memo) > 500_000:
+                self._memo.clear()
+            hit = self._memo[p] = (
+                round(p.x / self.quantum),
+                round(p.y / self.quantum),
+                round((p.angle % 360.0) / self.angle_quantum) % self._turn,
+            )
+        return hit
 
     def __call__(self, state: State) -> Hashable:
         singles = tuple(self._pose_key(state, i) for i in self.singles)
