@@ -91,3 +91,18 @@ def test_leg_map_counts_the_runs_of_a_winding_corridor():
     box = load_riddle("thesis/obstacles-8")
     open_box = LegMap(box, box.targets[0].anchor)
     assert open_box(*box.pieces[0].anchor) <= 2
+
+
+def test_clear_turn_scan_agrees_with_turning_one_angle_at_a_time():
+    from displace.model.pose import Pose
+
+    riddle = load_riddle("thesis/rotation")
+    way = WayCheck(World(riddle), {0: riddle.targets[0]})
+    start = riddle.start_state()
+    state = (Pose(2.5, 9.0, 0.0), start[1])  # M above the bar: turned flat, the bar clears its way
+    turns = [5.0 * k for k in range(-36, 37) if k]
+    scanned = way.blocks_turned(state, 0, 1, turns)
+    o = state[1]
+    one_by_one = [way.blocks((state[0], Pose(o.x, o.y, o.angle + a)), 0, 1) for a in turns]
+    assert scanned.tolist() == one_by_one
+    assert any(one_by_one) and not all(one_by_one)  # the bar blocks, and some turns clear it

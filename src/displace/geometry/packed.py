@@ -75,8 +75,8 @@ def fold(ufunc: np.ufunc, x: Array, axis: int) -> Array:
 
 
 def edge_normals(verts: Array) -> Array:
-    """Unit outward normals of packed CCW vertices ``(P, K, 2)`` (padding: closing normal)."""
-    edge = verts[:, next_index(verts.shape[1])] - verts  # padding edges have zero length
+    """Unit outward normals of packed CCW vertices ``(..., K, 2)`` (padding: closing normal)."""
+    edge = verts[..., next_index(verts.shape[-2]), :] - verts  # padding edges have zero length
     length = np.hypot(edge[..., 0], edge[..., 1])
     normals = np.empty_like(edge)
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -84,7 +84,7 @@ def edge_normals(verts: Array) -> Array:
         normals[..., 1] = -edge[..., 0] / length
     short = length == 0.0
     if short.any():
-        normals[short] = np.broadcast_to(normals[:, -1:], normals.shape)[short]
+        normals[short] = np.broadcast_to(normals[..., -1:, :], normals.shape)[short]
     return normals
 
 
@@ -158,10 +158,12 @@ def gaps(va: Array, na: Array, vb: Array, nb: Array) -> Array:
     bx, by = nb[..., 0], nb[..., 1]
     own_a = ax * va[..., 0] + ay * va[..., 1]  # edge k's line: the max of A on its normal k
     own_b = bx * vb[..., 0] + by * vb[..., 1]
-    b_on_a = fold(np.minimum, ax[..., None] * vb[..., None, :, 0]
-                  + ay[..., None] * vb[..., None, :, 1], -1)
-    a_on_b = fold(np.minimum, bx[..., None] * va[..., None, :, 0]
-                  + by[..., None] * va[..., None, :, 1], -1)
+    b_on_a = fold(
+        np.minimum, ax[..., None] * vb[..., None, :, 0] + ay[..., None] * vb[..., None, :, 1], -1
+    )
+    a_on_b = fold(
+        np.minimum, bx[..., None] * va[..., None, :, 0] + by[..., None] * va[..., None, :, 1], -1
+    )
     return np.concatenate([own_a - b_on_a, own_b - a_on_b], axis=-1)
 
 
@@ -204,9 +206,7 @@ def rotated(points: Array, angle: Array, centre: Array | None = None) -> Array:
     return out if centre is None else out + centre[..., None, :]
 
 
-def sweep_entry(
-    va: Array, na: Array, vb: Array, nb: Array, directions: Array, eps: float
-) -> Array:
+def sweep_entry(va: Array, na: Array, vb: Array, nb: Array, directions: Array, eps: float) -> Array:
     """Free travel of packed parts A along unit ``directions`` past parts B: ``(..., D)``.
 
     ``directions`` is ``(D, 2)``, shared by all pairs, or ``(..., D, 2)``, per pair.
