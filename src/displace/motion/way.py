@@ -153,8 +153,9 @@ class WayCheck:
     def blocks(self, state: State, i: int, j: int, way: int = 0) -> bool:
         """Whether piece ``j`` meets way ``way`` (default: the straight one) of targeted piece ``i``."""
         corridor = self._corridor(state, i, way)
-        if corridor is None:
-            return False
+        return corridor is not None and self._meets_piece(corridor, state, i, j, way)
+
+    def _meets_piece(self, corridor: tuple, state: State, i: int, j: int, way: int) -> bool:
         key = (i, state[i], way, j, state[j])
         hit = self._pairs.get(key)
         if hit is None:
@@ -174,7 +175,9 @@ class WayCheck:
         corridor = self._corridor(state, i, way)
         if corridor is None:
             return frozenset(), 0
-        pieces = frozenset(j for j in range(len(state)) if j != i and self.blocks(state, i, j, way))
+        pieces = frozenset(
+            j for j in range(len(state)) if j != i and self._meets_piece(corridor, state, i, j, way)
+        )
         key = (i, state[i], way)
         walls = self._walls_cache.get(key)
         if walls is None:
