@@ -41,6 +41,8 @@ from .world import State, World
 
 __all__ = ["WayCheck"]
 
+_UNSEEN = object()  # a cache miss, told apart from a cached None
+
 
 class WayCheck:
     """Which objects block a targeted piece's ways to its target.
@@ -55,7 +57,7 @@ class WayCheck:
         self.world = world
         self.targets = targets
         self.eps = world.eps
-        self._corridors: dict[tuple, tuple[list, tuple]] = {}
+        self._corridors: dict[tuple, tuple[list, tuple] | None] = {}
         self._packed: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
         self._bodies: dict[tuple, tuple[list, tuple]] = {}
         self._pairs: dict[tuple, bool] = {}
@@ -105,12 +107,17 @@ class WayCheck:
         return [(p.x, p.y), corner, (tx, ty)]
 
     def _corridor(self, state: State, i: int, way: int = 0) -> tuple[list, tuple] | None:
+        """Way ``way``'s corridor from piece ``i``'s pose (cached; ``None`` at the target)."""
         p = state[i]
-        if math.hypot(self.targets[i].anchor[0] - p.x, self.targets[i].anchor[1] - p.y) <= self.eps:
-            return None
         key = (i, p, way)
-        hit = self._corridors.get(key)
-        if hit is None:
+        hit = self._corridors.get(key, _UNSEEN)
+        if hit is _UNSEEN:
+            if (
+                math.hypot(self.targets[i].anchor[0] - p.x, self.targets[i].anchor[1] - p.y)
+                <= self.eps
+            ):
+                self._corridors[key] = None
+                return None
             pts_at_pose = [
                 [(float(x), float(y)) for x, y in part] for part in self.world.shape_at(i, p).parts
             ]

@@ -187,10 +187,11 @@ class _BlockersHeuristic:
                 ways = self._ways(state)
             # cheapest way; a way whose lower bound (one move per blocker) is no better is skipped
             best = math.inf
-            for low, n, pieces in sorted(
+            candidates = [
                 (legs + len(pieces) + (1.0 if walls else 0.0), n, pieces)
                 for n, legs, pieces, walls in ways[i]
-            ):
+            ]
+            for low, n, pieces in sorted(candidates) if len(candidates) > 1 else candidates:
                 if low >= best:
                     break
                 best = min(best, low + self._moves_to_clear(state, i, n, pieces) - len(pieces))
