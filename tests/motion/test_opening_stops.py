@@ -106,3 +106,22 @@ def test_clear_turn_scan_agrees_with_turning_one_angle_at_a_time():
     one_by_one = [way.blocks((state[0], Pose(o.x, o.y, o.angle + a)), 0, 1) for a in turns]
     assert scanned.tolist() == one_by_one
     assert any(one_by_one) and not all(one_by_one)  # the bar blocks, and some turns clear it
+
+
+def test_swept_polygon_is_the_hull_of_the_polygon_and_its_translate():
+    import numpy as np
+    import shapely
+
+    from displace.geometry.constructive import convex_hull
+    from displace.motion.way import _swept
+
+    rng = np.random.default_rng(11)
+    for _ in range(300):
+        poly = [tuple(map(float, q)) for q in convex_hull(rng.normal(size=(7, 2)))]
+        vx, vy = (float(v) for v in rng.normal(scale=3, size=2))
+        if rng.random() < 0.2:  # along an axis, as most slides are
+            vx, vy = (vx, 0.0) if rng.random() < 0.5 else (0.0, vy)
+        swept = shapely.Polygon(_swept(poly, vx, vy))
+        want = shapely.MultiPoint(poly + [(x + vx, y + vy) for x, y in poly]).convex_hull
+        assert swept.is_valid and abs(swept.area - want.area) < 1e-9 * max(1.0, want.area)
+        assert swept.symmetric_difference(want).area < 1e-9 * max(1.0, want.area)

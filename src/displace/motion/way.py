@@ -125,9 +125,8 @@ class WayCheck:
             parts = []
             for (ax, ay), (bx, by) in itertools.pairwise(legs):
                 for pts in pts_at_pose:
-                    ends = [(x + ax - p.x, y + ay - p.y) for x, y in pts]
-                    ends += [(x + bx - p.x, y + by - p.y) for x, y in pts]
-                    hull = _hull(ends)
+                    start = [(x + ax - p.x, y + ay - p.y) for x, y in pts]
+                    hull = _swept(start, bx - ax, by - ay)
                     normals = _oblique_normals(hull)
                     parts.append((hull, normals, _extents(hull, normals)))
             hit = (parts, _bbox([q for hull, _, _ in parts for q in hull]))
@@ -305,29 +304,31 @@ def _bbox(points: list[tuple[float, float]]) -> tuple[float, float, float, float
     return min(xs), min(ys), max(xs), max(ys)
 
 
-def _hull(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """Convex hull, counter-clockwise (monotone chain)."""
-    pts = sorted(set(points))
-    if len(pts) <= 2:
-        return pts
+def _swept(poly: list[tuple[float, float]], vx: float, vy: float) -> list[tuple[float, float]]:
+    """The region a convex CCW polygon sweeps translating by ``(vx, vy)``: a convex CCW polygon.
 
-    def half(seq: list[tuple[float, float]]) -> list[tuple[float, float]]:
-        out: list[tuple[float, float]] = []
-        for q in seq:
-            while (
-                len(out) >= 2
-                and (
-                    (out[-1][0] - out[-2][0]) * (q[1] - out[-2][1])
-                    - (out[-1][1] - out[-2][1]) * (q[0] - out[-2][0])
-                )
-                <= 0
-            ):
-                out.pop()
-            out.append(q)
-        return out
-
-    lower, upper = half(pts), half(pts[::-1])
-    return lower[:-1] + upper[:-1]
+    Its hull with its translate, in one pass: the edges facing away from the motion
+    stay, those facing it move along, and where the two kinds meet the vertex
+    appears at both ends.
+    """
+    n = len(poly)
+    ahead = [
+        (poly[(k + 1) % n][1] - poly[k][1]) * vx - (poly[(k + 1) % n][0] - poly[k][0]) * vy > 0
+        for k in range(n)
+    ]
+    out = []
+    for k, (x, y) in enumerate(poly):
+        moved = (x + vx, y + vy)
+        incoming, outgoing = ahead[k - 1], ahead[k]
+        if incoming and outgoing:
+            out.append(moved)
+        elif not incoming and not outgoing:
+            out.append((x, y))
+        elif outgoing:
+            out += [(x, y), moved]
+        else:
+            out += [moved, (x, y)]
+    return out
 
 
 def _oblique_normals(poly: list[tuple[float, float]]) -> list[tuple[float, float]]:
