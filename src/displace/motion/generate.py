@@ -131,7 +131,6 @@ class MoveGenerator:
             self._static_boxes = np.array(
                 [(*part.min(axis=0), *part.max(axis=0)) for part in self._static_parts]
             ).reshape(-1, 4)
-            self._radius = [self.world.radius(i) for i in range(len(pieces))]
         if "recess" in stops:
             outlines = [(w.polygon, False) for w in self.riddle.walls]
             self._static_recesses = _recess_points([*outlines, (self.riddle.border, True)])
@@ -227,7 +226,7 @@ class MoveGenerator:
     def _turn_stops(self, state: State, i: int, axis: int, sign: int, limit: float) -> list[float]:
         """Middles of the stretches of a slide on which piece ``i`` can turn all the way round."""
         pose = state[i]
-        radius = self._radius[i] - self.eps
+        radius = self.world.radius(i) - self.eps
         a = (pose.x, pose.y)
         d = (float(sign), 0.0) if axis == 0 else (0.0, float(sign))
         lo = (min(a[0], a[0] + d[0] * limit) - radius, min(a[1], a[1] + d[1] * limit) - radius)

@@ -34,6 +34,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..geometry.batch import Scene
+from ..geometry.constructive import edge_lines
 from ..geometry.packed import edge_normals, pack, sat_depth
 from ..geometry.polygon import is_convex, signed_area
 from ..model.riddle import Target
@@ -77,9 +78,6 @@ class WayCheck:
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
         self._packed_local = [pack(parts)[0] for parts in self._local]
-        self._reach = [
-            max(math.hypot(x, y) for part in parts for x, y in part) for parts in self._local
-        ]
 
     def way_ids(self, state: State, i: int) -> tuple[int, ...]:
         """The ways piece ``i`` takes to its target in fewest moves (none when it is there).
@@ -166,7 +164,7 @@ class WayCheck:
         hit = self._pairs.get(key)
         if hit is None:
             # the disc about the anchor that holds the piece at any angle: a cheap first test
-            q, r, (x0, y0, x1, y1) = state[j], self._reach[j] + self.eps, corridor[1]
+            q, r, (x0, y0, x1, y1) = state[j], self.world.radius(j) + self.eps, corridor[1]
             if q.x + r <= x0 or q.x - r >= x1 or q.y + r <= y0 or q.y - r >= y1:
                 hit = False
             else:
@@ -372,13 +370,11 @@ def _inward_planes(polygon) -> list[tuple[float, float, float]]:
     pts = [(float(x), float(y)) for x, y in polygon]
     if signed_area(pts) < 0:
         pts.reverse()
-    out = []
-    for (x0, y0), (x1, y1) in zip(pts, pts[1:] + pts[:1], strict=True):
-        length = math.hypot(x1 - x0, y1 - y0)
-        if length > 0:
-            nx, ny = (y0 - y1) / length, (x1 - x0) / length
-            out.append((nx, ny, nx * x0 + ny * y0))
-    return out
+    points, directions = edge_lines(pts)  # the interior lies left of each line
+    return [
+        (-dy, dx, -dy * px + dx * py)
+        for (px, py), (dx, dy) in zip(points.tolist(), directions.tolist(), strict=True)
+    ]
 
 
 def _leaves(corridor: tuple[list, tuple], planes: list, eps: float) -> int:

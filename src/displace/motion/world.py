@@ -47,6 +47,10 @@ class World:
         frame = outside_parts(riddle.border, margin)
         self.walls = tuple(_shape(w.polygon) for w in riddle.walls)
         self.static = (*self.walls, Shape.from_convex(frame))
+        self._radii = tuple(
+            max(math.hypot(x - p.anchor[0], y - p.anchor[1]) for x, y in p.polygon)
+            for p in riddle.pieces
+        )
         self._shapes: OrderedDict[tuple[int, float, float, float], Shape] = OrderedDict()
 
     def shape_at(self, i: int, pose: Pose) -> Shape:
@@ -73,9 +77,8 @@ class World:
         )
 
     def radius(self, i: int) -> float:
-        """Largest distance of piece ``i``'s vertices from its anchor."""
-        p = self.riddle.pieces[i]
-        return max(math.hypot(x - p.anchor[0], y - p.anchor[1]) for x, y in p.polygon)
+        """Largest distance of piece ``i``'s vertices from its anchor: the disc it keeps at any angle."""
+        return self._radii[i]
 
 
 def _shape(polygon: Sequence[tuple[float, float]]) -> Shape:
