@@ -120,6 +120,7 @@ class MoveGenerator:
         self.movers = [i for i, p in enumerate(pieces) if p.moves]
         self.targets = {self.riddle.index(t.piece): t for t in self.riddle.targets}
         self.calls = 0
+        self._clearing: dict[tuple, list[float]] = {}  # clearing turns by the poses they depend on
         self._turners = [i for i in self.movers if self._may_turn(i)]
         self._turner_set = frozenset(self._turners)
         static_pts = np.concatenate([np.concatenate(s.parts) for s in self.world.static])
@@ -328,6 +329,18 @@ class MoveGenerator:
         blocked = [k for k in self.targets if self.way.blocks(state, k, i)]
         if not blocked:
             return []
+        key = (i, state[i], ccw, cw, *((k, state[k]) for k in blocked))
+        hit = self._clearing.get(key)
+        if hit is None:
+            if len(self._clearing) > 100_000:
+                self._clearing.clear()
+            hit = self._clearing[key] = self._scan_clearing_turns(state, i, blocked, ccw, cw)
+        return hit
+
+    def _scan_clearing_turns(
+        self, state: State, i: int, blocked: list[int], ccw: float, cw: float
+    ) -> list[float]:
+        """The first turn in each sense after which obstacle ``i`` blocks none of ``blocked``."""
         step = max(self.riddle.rotation_step, 5.0)
         senses = [
             sense * step * np.arange(1, int(min(free, 360.0) / step + 1e-9) + 1)

@@ -36,7 +36,7 @@ import numpy as np
 from ..geometry.batch import Scene
 from ..geometry.constructive import edge_lines
 from ..geometry.packed import edge_normals, pack, sat_depth
-from ..geometry.polygon import is_convex, signed_area
+from ..geometry.polygon import signed_area
 from ..model.riddle import Target
 from .world import State, World
 
@@ -67,7 +67,7 @@ class WayCheck:
         self._travel: dict[tuple, list[float]] = {}
         # the outside of a convex border is tested edge by edge, of any other as wall parts
         border = world.riddle.border
-        self._border_planes = _inward_planes(border) if is_convex(border) else None
+        self._border_planes = _inward_planes(border) if world.convex_border else None
         outside = () if self._border_planes is not None else world.static[len(world.walls) :]
         self._walls = [_convex_parts_of(w) for w in (*world.walls, *outside)]
         self._local = [
@@ -77,7 +77,7 @@ class WayCheck:
             ]
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
-        self._packed_local = [pack(parts)[0] for parts in self._local]
+        self._packed_local: dict[int, np.ndarray] = {}  # filled by blocks_turned
 
     def way_ids(self, state: State, i: int) -> tuple[int, ...]:
         """The ways piece ``i`` takes to its target in fewest moves (none when it is there).
@@ -116,9 +116,7 @@ class WayCheck:
             ):
                 self._corridors[key] = None
                 return None
-            pts_at_pose = [
-                [(float(x), float(y)) for x, y in part] for part in self.world.shape_at(i, p).parts
-            ]
+            pts_at_pose = [pts for pts, _ in self._body(i, p)[0]]
             legs = self._legs(state, i, way)
             parts = []
             for (ax, ay), (bx, by) in itertools.pairwise(legs):
@@ -208,7 +206,9 @@ class WayCheck:
             packed = self._packed[key] = pack([hull for hull, _, _ in corridor[0]])
         cv, cn = packed
         piece, pose = self.world.riddle.pieces[j], state[j]
-        local = self._packed_local[j]
+        local = self._packed_local.get(j)
+        if local is None:
+            local = self._packed_local[j] = pack(self._local[j])[0]
         theta = np.radians(pose.angle - piece.angle + np.asarray(turns, dtype=float))
         c, s = np.cos(theta)[:, None, None], np.sin(theta)[:, None, None]
         x, y = local[None, ..., 0], local[None, ..., 1]

@@ -46,6 +46,7 @@ class World:
         margin = 0.25 * riddle.size
         frame = outside_parts(riddle.border, margin)
         self.walls = tuple(_shape(w.polygon) for w in riddle.walls)
+        self.convex_border = is_convex(riddle.border)
         self.static = (*self.walls, Shape.from_convex(frame))
         self._radii = tuple(
             max(math.hypot(x - p.anchor[0], y - p.anchor[1]) for x, y in p.polygon)

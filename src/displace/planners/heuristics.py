@@ -38,7 +38,6 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..geometry.polygon import is_convex
 from ..geometry.predicates import point_in_polygon
 from ..model.riddle import Piece
 from ..motion.generate import MoveGenerator, fold_angle
@@ -133,7 +132,7 @@ class _BlockersHeuristic:
         self.parent_ways: dict[int, list[tuple[int, int, frozenset[int], int]]] = {}
         r = gen.riddle
         #: walls or a non-convex border can force detours and pin a piece in the way
-        self.detours = bool(r.walls) or not is_convex(r.border)
+        self.detours = bool(r.walls) or not gen.world.convex_border
         self.legs = {
             i: LegMap(r, t.anchor)
             for i, t in self.targets
