@@ -33,7 +33,6 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..geometry.batch import Scene
 from ..geometry.constructive import edge_lines
 from ..geometry.packed import edge_normals, pack, sat_depth
 from ..geometry.polygon import signed_area
@@ -64,7 +63,6 @@ class WayCheck:
         self._pairs: dict[tuple, bool] = {}
         self._walls_cache: dict[tuple, int] = {}
         self._exits: dict[tuple, bool] = {}
-        self._travel: dict[tuple, list[float]] = {}
         # the outside of a convex border is tested edge by edge, of any other as wall parts
         border = world.riddle.border
         self._border_planes = _inward_planes(border) if world.convex_border else None
@@ -116,16 +114,11 @@ class WayCheck:
             ):
                 self._corridors[key] = None
                 return None
-            pts_at_pose = [pts for pts, _ in self._body(i, p)[0]]
+            start = [part[0] for part in self._body(i, p)[0]]
             legs = self._legs(state, i, way)
-            parts = []
-            for (ax, ay), (bx, by) in itertools.pairwise(legs):
-                for pts in pts_at_pose:
-                    start = [(x + ax - p.x, y + ay - p.y) for x, y in pts]
-                    hull = _swept(start, bx - ax, by - ay)
-                    normals = _oblique_normals(hull)
-                    parts.append((hull, normals, _extents(hull, normals)))
-            hit = (parts, _bbox([q for hull, _, _ in parts for q in hull]))
+            hit = _sweep(
+                start, [(bx - ax, by - ay) for (ax, ay), (bx, by) in itertools.pairwise(legs)]
+            )
             if len(self._corridors) > 100_000:
                 self._corridors.clear()
             self._corridors[key] = hit
@@ -145,8 +138,8 @@ class WayCheck:
             parts = []
             for local in self._local[j]:
                 pts = [(pose.x + c * x - s * y, pose.y + s * x + c * y) for x, y in local]
-                parts.append([pts, None])
-            hit = (parts, _bbox([q for pts, _ in parts for q in pts]))
+                parts.append([pts, None, _bbox(pts)])
+            hit = (parts, _union_box([box for _, _, box in parts]))
             if len(self._bodies) > 200_000:
                 self._bodies.clear()
             self._bodies[key] = hit
@@ -183,11 +176,15 @@ class WayCheck:
         key = (i, state[i], way)
         walls = self._walls_cache.get(key)
         if walls is None:
-            walls = sum(_meets(corridor, w, self.eps) for w in self._walls)
-            if self._border_planes is not None:  # a convex border: stay inside its edges
-                walls += _leaves(corridor, self._border_planes, self.eps)
-            self._walls_cache[key] = walls
+            walls = self._walls_cache[key] = self._walls_met(corridor)
         return pieces, walls
+
+    def _walls_met(self, region: tuple[list, tuple]) -> int:
+        """How many wall parts a swept region meets, the outside of the border counting as one or more."""
+        walls = sum(_meets(region, w, self.eps) for w in self._walls)
+        if self._border_planes is not None:  # a convex border: stay inside its edges
+            walls += _leaves(region, self._border_planes, self.eps)
+        return walls
 
     def blocks_turned(self, state: State, i: int, j: int, turns: Sequence[float]) -> np.ndarray:
         """For each turn (degrees) of piece ``j`` about its anchor, whether it still blocks way 0 of ``i``.
@@ -203,7 +200,7 @@ class WayCheck:
         if packed is None:
             if len(self._packed) > 10_000:
                 self._packed.clear()
-            packed = self._packed[key] = pack([hull for hull, _, _ in corridor[0]])
+            packed = self._packed[key] = pack([part[0] for part in corridor[0]])
         cv, cn = packed
         piece, pose = self.world.riddle.pieces[j], state[j]
         local = self._packed_local.get(j)
@@ -224,10 +221,11 @@ class WayCheck:
     def slides_out(self, state: State, i: int, j: int, way: int = 0) -> bool:
         """Whether piece ``j`` can leave way ``way`` of piece ``i`` in one straight slide.
 
-        Only the walls and the border count here (other pieces may still move
-        away), and a piece that cannot slide is given the benefit of the doubt (a
-        turn may clear the way).  The distance to leave is measured per axis, on
-        the parts' extents: never less than the true one.
+        Only the walls, the border and piece ``i`` itself, where it stands, count
+        here (other pieces may still move away), and a piece that cannot slide is
+        given the benefit of the doubt (a turn may clear the way).  The distance to
+        leave is measured per axis, on the parts' extents: never less than the true
+        one.
         """
         piece = self.world.riddle.pieces[j]
         axes = [a for a, ok in ((0, piece.can_slide_x), (1, piece.can_slide_y)) if ok]
@@ -237,25 +235,18 @@ class WayCheck:
         hit = self._exits.get(key)
         if hit is None:
             corridor = self._corridor(state, i, way)
-            body, _ = self._body(j, state[j])
-            dirs, need = [], []
-            for axis in axes:
-                for sign in (1.0, -1.0):
-                    dirs.append((sign, 0.0) if axis == 0 else (0.0, sign))
-                    need.append(_leave_distance(corridor[0], body, axis, sign, self.eps))
-            travel = self._static_travel(j, state[j], tuple(dirs))
-            hit = any(n <= t + self.eps for n, t in zip(need, travel, strict=True))
+            parts = [part[0] for part in self._body(j, state[j])[0]]
+            mover = self._body(i, state[i])
+            hit = False
+            for axis, sign in itertools.product(axes, (1.0, -1.0)):
+                need = sign * _leave_distance(corridor[0], parts, axis, sign, self.eps)
+                swept = _sweep(parts, [(need, 0.0) if axis == 0 else (0.0, need)])
+                if not self._walls_met(swept) and not _meets(swept, mover, self.eps):
+                    hit = True
+                    break
+            if len(self._exits) > 500_000:
+                self._exits.clear()
             self._exits[key] = hit
-        return hit
-
-    def _static_travel(self, j: int, pose, dirs: tuple) -> list[float]:
-        """Free travel of piece ``j`` at ``pose`` along ``dirs`` among the walls only (cached)."""
-        key = (j, pose, dirs)
-        hit = self._travel.get(key)
-        if hit is None:
-            scene = Scene([self.world.shape_at(j, pose)], self.world.static, self.world.tol)
-            hit = scene.free_travels(0, list(dirs)).tolist()
-            self._travel[key] = hit
         return hit
 
     def ways(self, state: State, i: int) -> list[tuple[int, int, frozenset[int], int]]:
@@ -267,18 +258,18 @@ class WayCheck:
 
 
 def _leave_distance(corridor: list, body: list, axis: int, sign: float, eps: float) -> float:
-    """How far ``body`` must slide along ``sign`` × ``axis`` to be clear of the corridor parts.
+    """How far ``body`` (its convex parts' points) must slide along ``sign`` × ``axis`` to be clear of the corridor parts.
 
     Every corridor part whose extent across the slide overlaps a body part's must
     end up behind it; measured on extents, so never less than the true distance.
     """
     across = 1 - axis
     need = 0.0
-    for pts, _ in body:
+    for pts in body:
         b_lo = min(q[across] for q in pts)
         b_hi = max(q[across] for q in pts)
         b_back = min(sign * q[axis] for q in pts)
-        for hull, _, _ in corridor:
+        for hull, *_ in corridor:
             if (
                 min(b_hi, max(q[across] for q in hull)) - max(b_lo, min(q[across] for q in hull))
                 <= eps
@@ -288,12 +279,41 @@ def _leave_distance(corridor: list, body: list, axis: int, sign: float, eps: flo
     return need
 
 
+def _sweep(
+    parts: list[list[tuple[float, float]]], legs: list[tuple[float, float]]
+) -> tuple[list, tuple]:
+    """The region convex parts sweep along a polyline of translations, as parts and a box.
+
+    Each part at the start of each leg, swept along it: a convex hull with its
+    oblique normals and its extents on them (see :func:`_meets`).
+    """
+    out = []
+    ox = oy = 0.0
+    for vx, vy in legs:
+        for pts in parts:
+            start = [(x + ox, y + oy) for x, y in pts] if ox or oy else pts
+            hull = _swept(start, vx, vy)
+            normals = _oblique_normals(hull)
+            out.append((hull, normals, _extents(hull, normals), _bbox(hull)))
+        ox, oy = ox + vx, oy + vy
+    return out, _union_box([part[3] for part in out])
+
+
 def _convex_parts_of(shape) -> tuple[list, tuple]:
     parts = []
     for part in shape.parts:
         pts = [(float(x), float(y)) for x, y in part]
-        parts.append([pts, _oblique_normals(pts)])
+        parts.append([pts, _oblique_normals(pts), _bbox(pts)])
     return parts, shape.bounds
+
+
+def _union_box(boxes: list[tuple[float, float, float, float]]) -> tuple[float, float, float, float]:
+    return (
+        min(b[0] for b in boxes),
+        min(b[1] for b in boxes),
+        max(b[2] for b in boxes),
+        max(b[3] for b in boxes),
+    )
 
 
 def _bbox(points: list[tuple[float, float]]) -> tuple[float, float, float, float]:
@@ -352,10 +372,9 @@ def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -
     parts_b, (bx0, by0, bx1, by1) = body
     if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
         return False
-    boxes_a = [_bbox(pa) for pa, _, _ in parts_a] if len(parts_a) > 1 else [(ax0, ay0, ax1, ay1)]
     for part in parts_b:
-        bx0, by0, bx1, by1 = _bbox(part[0]) if len(parts_b) > 1 else (bx0, by0, bx1, by1)
-        for (pa, na, ea), (ax0, ay0, ax1, ay1) in zip(parts_a, boxes_a, strict=True):
+        bx0, by0, bx1, by1 = part[2]
+        for pa, na, ea, (ax0, ay0, ax1, ay1) in parts_a:
             if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
                 continue
             if part[1] is None:
@@ -379,7 +398,7 @@ def _inward_planes(polygon) -> list[tuple[float, float, float]]:
 
 def _leaves(corridor: tuple[list, tuple], planes: list, eps: float) -> int:
     """1 when a corridor part reaches deeper than ``eps`` outside the convex border, else 0."""
-    for hull, _, _ in corridor[0]:
+    for hull, *_ in corridor[0]:
         for nx, ny, c in planes:
             if min(nx * x + ny * y for x, y in hull) < c - eps:
                 return 1

@@ -35,11 +35,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 
 from ..geometry.predicates import point_in_polygon
-from ..model.riddle import Piece
+from ..model.riddle import Piece, Target
 from ..motion.generate import MoveGenerator, fold_angle
 from ..motion.world import State
 from .legs import LegMap
@@ -128,8 +129,6 @@ class _BlockersHeuristic:
         self.targets = list(gen.targets.items())
         self.target_ids = set(gen.targets)
         self.scale = 1.0 / (gen.riddle.size * 100.0)
-        self.parent: State | None = None
-        self.parent_ways: dict[int, list[tuple[int, int, frozenset[int], int]]] = {}
         r = gen.riddle
         #: walls or a non-convex border can force detours and pin a piece in the way
         self.detours = bool(r.walls) or not gen.world.convex_border
@@ -138,69 +137,102 @@ class _BlockersHeuristic:
             for i, t in self.targets
             if self.detours and _slides_on_axes(r.pieces[i])
         }
+        self.parent: State | None = None
+        #: the expanded state's estimate per targeted piece, taken apart (see :meth:`expand`)
+        self.parts: list[_Estimate] = []
 
     def expand(self, state: State) -> None:
+        """Take the estimate of ``state`` apart, so that its children are cheap to estimate."""
         self.parent = state
-        self.parent_ways = {i: self.way.ways(state, i) for i, _ in self.targets}
-
-    def _ways(self, state: State) -> dict[int, list[tuple[int, int, frozenset[int], int]]]:
-        parent = self.parent
-        if parent is not None and len(parent) == len(state):
-            moved = [k for k in range(len(state)) if state[k] is not parent[k]]
-            if len(moved) == 1 and moved[0] not in self.target_ids:
-                k = moved[0]
-                return {
-                    i: [
-                        (
-                            n,
-                            legs,
-                            (pieces | {k}) if self.way.blocks(state, i, k, n) else (pieces - {k}),
-                            walls,
-                        )
-                        for n, legs, pieces, walls in ways
-                    ]
-                    for i, ways in self.parent_ways.items()
-                }
-        return {i: self.way.ways(state, i) for i, _ in self.targets}
-
-    def _moves_to_clear(self, state: State, i: int, way: int, pieces: frozenset[int]) -> int:
-        """One move per piece in the way, two for one the walls pin in it (see ``detours``)."""
-        if not self.detours:
-            return len(pieces)
-        return sum(1 if self.way.slides_out(state, i, j, way) else 2 for j in pieces)
+        self.parts = [self._estimate(state, i, t, every_way=True) for i, t in self.targets]
 
     def __call__(self, state: State) -> float:
-        total = 0.0
-        eps = self.gen.eps
-        ways = None
-        for i, t in self.targets:
-            p = state[i]
-            dist = math.hypot(p.x - t.anchor[0], p.y - t.anchor[1])
-            wrong_angle = t.angle is not None and abs(fold_angle(p.angle - t.angle)) > 1e-7
-            if dist <= eps and not wrong_angle:
-                continue
-            total += (1.0 if wrong_angle else 0.0) + dist * self.scale
-            if dist <= eps:
-                continue
-            if ways is None:
-                ways = self._ways(state)
-            # cheapest way; a way whose lower bound (one move per blocker) is no better is skipped
-            best = math.inf
-            candidates = [
-                (legs + len(pieces) + (1.0 if walls else 0.0), n, pieces)
-                for n, legs, pieces, walls in ways[i]
-            ]
-            for low, n, pieces in sorted(candidates) if len(candidates) > 1 else candidates:
-                if low >= best:
-                    break
-                best = min(best, low + self._moves_to_clear(state, i, n, pieces) - len(pieces))
-            leg_map = self.legs.get(i)
-            if leg_map is not None:
-                needed = leg_map(p.x, p.y)
-                if math.isfinite(needed):
-                    best = max(best, needed)
-            total += best
-        return total
+        k = self._moved_obstacle(state)
+        if k is None:
+            return sum(self._estimate(state, i, t).value for i, t in self.targets)
+        return sum(self._with_moved(part, state, k) for part in self.parts)
+
+    def _with_moved(self, part: _Estimate, state: State, k: int) -> float:
+        """``part`` (of the expanded state) after obstacle ``k`` moved to its pose in ``state``.
+
+        Only ``k``'s clearing cost changes on each way: nothing else moved.
+        """
+        if not part.ways:
+            return part.fixed
+        i, best = part.piece, math.inf
+        for n, cost, costs in part.ways:
+            new = cost - costs.get(k, 0)
+            if self.way.blocks(state, i, k, n):
+                new += self._cost_to_clear(state, i, k, n)
+            best = min(best, new)
+        return part.fixed + max(best, part.floor)
+
+    def _moved_obstacle(self, state: State) -> int | None:
+        """The one untargeted piece in which ``state`` differs from the expanded state, if so."""
+        parent = self.parent
+        if parent is None or len(parent) != len(state):
+            return None
+        moved = [k for k in range(len(state)) if state[k] is not parent[k]]
+        if len(moved) != 1 or moved[0] in self.target_ids:
+            return None
+        return moved[0]
+
+    def _cost_to_clear(self, state: State, i: int, j: int, way: int) -> int:
+        """One move for a piece in the way, two for one the walls pin in it (see ``detours``)."""
+        if not self.detours or self.way.slides_out(state, i, j, way):
+            return 1
+        return 2
+
+    def _estimate(self, state: State, i: int, t: Target, every_way: bool = False) -> _Estimate:
+        """Targeted piece ``i``'s part of the estimate at ``state``.
+
+        Without ``every_way`` a way whose lower bound (one move per blocker) cannot
+        beat the best so far is not costed (its clearing cost stays unknown).
+        """
+        p = state[i]
+        dist = math.hypot(p.x - t.anchor[0], p.y - t.anchor[1])
+        wrong_angle = t.angle is not None and abs(fold_angle(p.angle - t.angle)) > 1e-7
+        fixed = (1.0 + dist * self.scale) if wrong_angle else dist * self.scale
+        if dist <= self.gen.eps:
+            return _Estimate(i, fixed if wrong_angle else 0.0, 0.0, [])
+        leg_map = self.legs.get(i)
+        needed = leg_map(p.x, p.y) if leg_map is not None else 0.0
+        floor = needed if math.isfinite(needed) else 0.0
+        ways = []
+        best = math.inf
+        candidates = sorted(
+            (legs + len(pieces) + (1.0 if walls else 0.0), n, pieces)
+            for n, legs, pieces, walls in self.way.ways(state, i)
+        )
+        for low, n, pieces in candidates:
+            if low >= best and not every_way:
+                break
+            costs = {j: self._cost_to_clear(state, i, j, n) for j in pieces}
+            cost = low - len(pieces) + sum(costs.values())
+            ways.append((n, cost, costs))
+            best = min(best, cost)
+        return _Estimate(i, fixed, floor, ways)
+
+
+class _Estimate(NamedTuple):
+    """One targeted piece's estimate at one state, kept apart so a moved obstacle can update it.
+
+    The estimate is ``fixed`` (a wrong angle, the distance tie-break) plus the
+    cheapest costed way's moves, at least ``floor`` (the legs the walls force).
+    ``ways`` holds each costed way as ``(way, moves, clearing cost of each piece
+    in it)``.
+    """
+
+    piece: int
+    fixed: float
+    floor: float
+    ways: list[tuple[int, float, dict[int, int]]]
+
+    @property
+    def value(self) -> float:
+        if not self.ways:
+            return self.fixed
+        return self.fixed + max(min(cost for _, cost, _ in self.ways), self.floor)
 
 
 def _slides_on_axes(piece: Piece) -> bool:
