@@ -20,11 +20,18 @@ def star_polygons(draw: st.DrawFn) -> np.ndarray:
     return np.stack([np.array(radii) * np.cos(angles), np.array(radii) * np.sin(angles)], 1)
 
 
-def check_partition(polygon: np.ndarray, parts: list[np.ndarray]) -> None:
+def check_partition(region: shapely.Geometry, parts: list[np.ndarray]) -> None:
+    """Convex parts inside the region, pairwise disjoint, of the region's total area: a partition.
+
+    Checked pair by pair: GEOS's cascaded union of many parts that share
+    nearly-equal vertices can lose a piece of the result.
+    """
     assert all(is_convex(p, eps=1e-9) for p in parts)
-    assert np.isclose(sum(area(p) for p in parts), shapely.Polygon(polygon).area, rtol=1e-9)
-    union = shapely.union_all([shapely.Polygon(p) for p in parts])
-    assert union.symmetric_difference(shapely.Polygon(polygon)).area < 1e-9
+    assert np.isclose(sum(area(p) for p in parts), region.area, rtol=1e-9)
+    polygons = [shapely.Polygon(p) for p in parts]
+    for k, a in enumerate(polygons):
+        assert a.difference(region).area < 1e-9
+        assert all(a.intersection(b).area < 1e-9 for b in polygons[k + 1 :])
 
 
 @settings(derandomize=True, max_examples=300, deadline=None)
@@ -32,15 +39,31 @@ def check_partition(polygon: np.ndarray, parts: list[np.ndarray]) -> None:
 def test_convex_parts_partition_star_polygons(polygon: np.ndarray) -> None:
     assert self_intersections(polygon) == []
     parts = convex_parts(polygon)
-    check_partition(polygon, parts)
+    check_partition(shapely.Polygon(polygon), parts)
     assert len(parts) <= len(polygon) - 2
 
 
 def test_comb_needs_few_parts() -> None:
-    comb = [(0, 0), (7, 0), (7, 3), (6, 3), (6, 1), (5, 1), (5, 3), (4, 3), (4, 1), (3, 1),
-            (3, 3), (2, 3), (2, 1), (1, 1), (1, 3), (0, 3)]
+    comb = [
+        (0, 0),
+        (7, 0),
+        (7, 3),
+        (6, 3),
+        (6, 1),
+        (5, 1),
+        (5, 3),
+        (4, 3),
+        (4, 1),
+        (3, 1),
+        (3, 3),
+        (2, 3),
+        (2, 1),
+        (1, 1),
+        (1, 3),
+        (0, 3),
+    ]
     parts = convex_parts(comb)
-    check_partition(np.array(comb, dtype=float), parts)
+    check_partition(shapely.Polygon(comb), parts)
     assert len(parts) <= 8
 
 
@@ -50,11 +73,7 @@ def test_outside_parts_fill_frame_minus_border(border: np.ndarray, margin: float
     parts = outside_parts(border, margin)
     xmin, ymin, xmax, ymax = shapely.Polygon(border).bounds
     frame = shapely.box(xmin - margin, ymin - margin, xmax + margin, ymax + margin)
-    expected = frame.difference(shapely.Polygon(border))
-    assert all(is_convex(p, eps=1e-9) for p in parts)
-    assert np.isclose(sum(area(p) for p in parts), expected.area, rtol=1e-9)
-    union = shapely.union_all([shapely.Polygon(p) for p in parts])
-    assert union.symmetric_difference(expected).area < 1e-9
+    check_partition(frame.difference(shapely.Polygon(border)), parts)
 
 
 def test_c_shaped_border_outside() -> None:

@@ -17,6 +17,7 @@ turn has to close (:func:`gaps`).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -24,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "TWO_PI",
+    "TurnedDepth",
     "fold",
     "gaps",
     "pack",
@@ -251,3 +253,113 @@ def repad(verts: Array, normals: Array, k: int) -> tuple[Array, Array]:
         np.concatenate([verts, np.repeat(verts[:, -1:], extra, axis=1)], axis=1),
         np.concatenate([normals, np.repeat(normals[:, -1:], extra, axis=1)], axis=1),
     )
+
+
+class TurnedDepth:
+    """Penetration depth of convex parts turned about a centre into fixed convex parts, per angle.
+
+    Turned by ``θ`` about the centre, the moving parts' edge normals turn with
+    them while their extents on those normals stay what they were; and every
+    projection of one set on the other's normals is ``cos θ · a + sin θ · b`` for
+    dot and cross products ``a``, ``b`` computed once.  So one ``(n, 2)`` by
+    ``(2, T)`` product per family of axes answers any number of angles: no
+    vertices are turned.  The tables are small and built in plain Python (numpy's
+    call overhead would dominate); they are laid out so that numpy reduces only
+    leading axes, which it does fast.
+
+    ``moving`` and ``fixed`` are convex CCW parts (point sequences); the moving
+    ones are given at angle 0.
+
+    Examples
+    --------
+    A bar 6 long overlaps a post by 0.5; turned upright it is 2 clear of it:
+
+    >>> bar = [[(-3, -0.5), (3, -0.5), (3, 0.5), (-3, 0.5)]]
+    >>> post = [[(2.5, -0.5), (3.5, -0.5), (3.5, 0.5), (2.5, 0.5)]]
+    >>> TurnedDepth(bar, post, (0.0, 0.0)).depth(np.radians([0.0, 90.0])).round(6).tolist()
+    [0.5, -2.0]
+    """
+
+    def __init__(
+        self,
+        moving: Sequence[Sequence[tuple[float, float]]],
+        fixed: Sequence[Sequence[tuple[float, float]]],
+        centre: tuple[float, float],
+    ) -> None:
+        cx, cy = centre
+        mv = _padded([[(x - cx, y - cy) for x, y in part] for part in moving])
+        fv = _padded([[(x - cx, y - cy) for x, y in part] for part in fixed])
+        mn, fn = _padded([_normals(v) for v in mv]), _padded([_normals(v) for v in fv])
+        pairs = [(p, q) for p in range(len(mv)) for q in range(len(fv))]
+        # the moving normals on the fixed vertices, (fixed vertex, moving normal, pair)
+        on_moving = [
+            (nx * vx + ny * vy, nx * vy - ny * vx)
+            for m in range(len(fv[0]))
+            for k in range(len(mn[0]))
+            for p, q in pairs
+            for (nx, ny), (vx, vy) in ((mn[p][k], fv[q][m]),)
+        ]
+        self._on_moving = np.array(on_moving).reshape(-1, 2)
+        self._moving_shape = (len(fv[0]), len(mn[0]), len(pairs))
+        # turning keeps the moving parts' extents on their own normals: (normal, pair, 1)
+        own = [
+            [[nx * x + ny * y for x, y in mv[p]] for p, _ in pairs for nx, ny in (mn[p][k],)]
+            for k in range(len(mn[0]))
+        ]
+        self._moving_lo = np.array([[min(r) for r in row] for row in own])[..., None]
+        self._moving_hi = np.array([[max(r) for r in row] for row in own])[..., None]
+        # the fixed normals on the moving vertices, (moving vertex, fixed normal, pair);
+        # a fixed normal sees a vertex turned by θ at cos θ·dot - sin θ·cross
+        on_fixed = [
+            (nx * vx + ny * vy, ny * vx - nx * vy)
+            for k in range(len(mv[0]))
+            for m in range(len(fn[0]))
+            for p, q in pairs
+            for (nx, ny), (vx, vy) in ((fn[q][m], mv[p][k]),)
+        ]
+        self._on_fixed = np.array(on_fixed).reshape(-1, 2)
+        self._fixed_shape = (len(mv[0]), len(fn[0]), len(pairs))
+        theirs = [
+            [[nx * x + ny * y for x, y in fv[q]] for _, q in pairs for nx, ny in (fn[q][m],)]
+            for m in range(len(fn[0]))
+        ]
+        self._fixed_lo = np.array([[min(r) for r in row] for row in theirs])[..., None]
+        self._fixed_hi = np.array([[max(r) for r in row] for row in theirs])[..., None]
+
+    def depth(self, angles: ArrayLike) -> Array:
+        """The deepest overlap of any moving part with any fixed part at each angle (radians).
+
+        Positive where some pair overlaps by that much, negative where all are apart.
+        """
+        theta = np.asarray(angles, dtype=np.float64).reshape(-1)
+        t = len(theta)
+        cs = np.array([np.cos(theta), np.sin(theta)])  # (2, T)
+        # a moving normal turned by θ sees a fixed vertex at cos θ·dot + sin θ·cross
+        on_m = (self._on_moving @ cs).reshape(*self._moving_shape, t)
+        own = np.minimum(self._moving_hi, on_m.max(axis=0)) - np.maximum(
+            self._moving_lo, on_m.min(axis=0)
+        )
+        on_f = (self._on_fixed @ cs).reshape(*self._fixed_shape, t)
+        theirs = np.minimum(self._fixed_hi, on_f.max(axis=0)) - np.maximum(
+            self._fixed_lo, on_f.min(axis=0)
+        )
+        pair = np.minimum(own.min(axis=0), theirs.min(axis=0))  # (P*Q, T)
+        return pair.max(axis=0)
+
+
+def _normals(poly: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Unit outward normals of a convex CCW polygon's edges (zero-length edges skipped)."""
+    out = []
+    n = len(poly)
+    for k in range(n):
+        (x0, y0), (x1, y1) = poly[k], poly[(k + 1) % n]
+        length = math.hypot(x1 - x0, y1 - y0)
+        if length > 0.0:
+            out.append(((y1 - y0) / length, (x0 - x1) / length))
+    return out
+
+
+def _padded(rows: list[list[tuple[float, float]]]) -> list[list[tuple[float, float]]]:
+    """Rows of points made equally long by repeating each row's last point (changes no extent)."""
+    k = max(len(r) for r in rows)
+    return [r + [r[-1]] * (k - len(r)) for r in rows]

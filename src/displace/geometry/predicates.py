@@ -112,6 +112,14 @@ def grid_in_polygon(xs: ArrayLike, ys: ArrayLike, polygon: ArrayLike) -> NDArray
     straddles = (a[None, :, 1] > y) != (b[None, :, 1] > y)
     with np.errstate(divide="ignore", invalid="ignore"):
         cross = a[None, :, 0] + (y - a[None, :, 1]) * (b[:, 0] - a[:, 0]) / (b[:, 1] - a[:, 1])
-    cross = np.where(straddles, cross, np.inf)
-    out = (cross[:, None, :] <= gx[None, :, None]).sum(axis=2) % 2 == 1
+    # each crossing counts for the points from the first one at or right of it: mark
+    # that point, and a running sum along each row counts the crossings left of a point
+    order = np.argsort(gx, kind="stable")
+    first = np.searchsorted(gx[order], np.where(straddles, cross, np.inf), side="left")
+    nx = len(gx)
+    rows = np.arange(len(gy))[:, None] * (nx + 1)
+    marks = np.bincount((rows + first).ravel(), minlength=len(gy) * (nx + 1))
+    left = np.cumsum(marks.reshape(len(gy), nx + 1)[:, :nx], axis=1)
+    out = np.empty(left.shape, dtype=bool)
+    out[:, order] = left % 2 == 1
     return out

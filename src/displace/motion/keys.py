@@ -53,22 +53,21 @@ class StateKey:
         self._memo: dict[Pose, tuple[int, int, int]] = {}  # a search meets the same poses often
         self.singles = tuple(v[0] for v in classes.values() if len(v) == 1)
 
-    def _pose_key(self, state: State, i: int) -> tuple[int, int, int]:
-        p = state[i]
-        hit = self._memo.get(p)
-        if hit is None:
-            if len(self._memo) > 500_000:
-                self._memo.clear()
-            hit = self._memo[p] = (
-                round(p.x / self.quantum),
-                round(p.y / self.quantum),
-                round((p.angle % 360.0) / self.angle_quantum) % self._turn,
-            )
+    def _pose_key(self, p: Pose) -> tuple[int, int, int]:
+        if len(self._memo) > 500_000:
+            self._memo.clear()
+        hit = self._memo[p] = (
+            round(p.x / self.quantum),
+            round(p.y / self.quantum),
+            round((p.angle % 360.0) / self.angle_quantum) % self._turn,
+        )
         return hit
 
     def __call__(self, state: State) -> Hashable:
-        singles = tuple(self._pose_key(state, i) for i in self.singles)
+        memo, new = self._memo, self._pose_key
+        keys = [memo.get(p) or new(p) for p in state]
+        singles = tuple([keys[i] for i in self.singles])
         if not self.groups:
             return singles
-        groups = tuple(tuple(sorted(self._pose_key(state, i) for i in g)) for g in self.groups)
+        groups = tuple([tuple(sorted([keys[i] for i in g])) for g in self.groups])
         return singles, groups

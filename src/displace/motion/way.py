@@ -34,7 +34,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..geometry.constructive import edge_lines
-from ..geometry.packed import edge_normals, pack, sat_depth
+from ..geometry.packed import TurnedDepth
 from ..geometry.polygon import signed_area
 from ..model.riddle import Target
 from .world import State, World
@@ -58,7 +58,7 @@ class WayCheck:
         self.targets = targets
         self.eps = world.eps
         self._corridors: dict[tuple, tuple[list, tuple] | None] = {}
-        self._packed: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        self._turned: dict[tuple, TurnedDepth] = {}
         self._bodies: dict[tuple, tuple[list, tuple]] = {}
         self._pairs: dict[tuple, bool] = {}
         self._walls_cache: dict[tuple, int] = {}
@@ -75,7 +75,6 @@ class WayCheck:
             ]
             for p, shape in zip(world.riddle.pieces, world.start_shapes, strict=True)
         ]
-        self._packed_local: dict[int, np.ndarray] = {}  # filled by blocks_turned
 
     def way_ids(self, state: State, i: int) -> tuple[int, ...]:
         """The ways piece ``i`` takes to its target in fewest moves (none when it is there).
@@ -170,8 +169,9 @@ class WayCheck:
         corridor = self._corridor(state, i, way)
         if corridor is None:
             return frozenset(), 0
+        meets = self._meets_piece
         pieces = frozenset(
-            j for j in range(len(state)) if j != i and self._meets_piece(corridor, state, i, j, way)
+            [j for j in range(len(state)) if j != i and meets(corridor, state, i, j, way)]
         )
         key = (i, state[i], way)
         walls = self._walls_cache.get(key)
@@ -195,28 +195,17 @@ class WayCheck:
         corridor = self._corridor(state, i, 0)
         if corridor is None or not len(turns):
             return np.zeros(len(turns), dtype=bool)
-        key = (i, state[i])
-        packed = self._packed.get(key)
-        if packed is None:
-            if len(self._packed) > 10_000:
-                self._packed.clear()
-            packed = self._packed[key] = pack([part[0] for part in corridor[0]])
-        cv, cn = packed
         piece, pose = self.world.riddle.pieces[j], state[j]
-        local = self._packed_local.get(j)
-        if local is None:
-            local = self._packed_local[j] = pack(self._local[j])[0]
-        theta = np.radians(pose.angle - piece.angle + np.asarray(turns, dtype=float))
-        c, s = np.cos(theta)[:, None, None], np.sin(theta)[:, None, None]
-        x, y = local[None, ..., 0], local[None, ..., 1]
-        verts = np.stack([pose.x + c * x - s * y, pose.y + s * x + c * y], axis=-1)
-        lead = (len(turns), len(local), len(cv))
-        va = np.broadcast_to(verts[:, :, None], (*lead, *verts.shape[2:]))
-        na = np.broadcast_to(edge_normals(verts)[:, :, None], va.shape)
-        vb = np.broadcast_to(cv[None, None], (*lead, *cv.shape[1:]))
-        nb = np.broadcast_to(cn[None, None], vb.shape)
-        depth = sat_depth(va, na, vb, nb)
-        return (depth > self.eps).any(axis=(1, 2))
+        key = (i, state[i], j, pose.x, pose.y)
+        turned = self._turned.get(key)
+        if turned is None:
+            if len(self._turned) > 10_000:
+                self._turned.clear()
+            moving = [[(x + pose.x, y + pose.y) for x, y in part] for part in self._local[j]]
+            fixed = [part[0] for part in corridor[0]]
+            turned = self._turned[key] = TurnedDepth(moving, fixed, (pose.x, pose.y))
+        angles = np.radians(pose.angle - piece.angle + np.asarray(turns, dtype=float))
+        return turned.depth(angles) > self.eps
 
     def slides_out(self, state: State, i: int, j: int, way: int = 0) -> bool:
         """Whether piece ``j`` can leave way ``way`` of piece ``i`` in one straight slide.
@@ -308,6 +297,8 @@ def _convex_parts_of(shape) -> tuple[list, tuple]:
 
 
 def _union_box(boxes: list[tuple[float, float, float, float]]) -> tuple[float, float, float, float]:
+    if len(boxes) == 1:
+        return boxes[0]
     return (
         min(b[0] for b in boxes),
         min(b[1] for b in boxes),
@@ -398,8 +389,11 @@ def _inward_planes(polygon) -> list[tuple[float, float, float]]:
 
 def _leaves(corridor: tuple[list, tuple], planes: list, eps: float) -> int:
     """1 when a corridor part reaches deeper than ``eps`` outside the convex border, else 0."""
-    for hull, *_ in corridor[0]:
+    for hull, _, _, (x0, y0, x1, y1) in corridor[0]:
         for nx, ny, c in planes:
+            # the part's box inside the edge's half-plane is enough; else test the hull itself
+            if nx * (x0 if nx > 0 else x1) + ny * (y0 if ny > 0 else y1) >= c - eps:
+                continue
             if min(nx * x + ny * y for x, y in hull) < c - eps:
                 return 1
     return 0

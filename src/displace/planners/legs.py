@@ -91,13 +91,14 @@ def _flood(free: np.ndarray, start: tuple[int, int]) -> np.ndarray:
     levels = np.full(free.shape, -1, dtype=np.int64)
     levels[start] = 0
     reached = levels >= 0
+    sizes = [int(runs.max()) + 2 for runs in (rows, cols)]
     k = 0
     while True:
         k += 1
         hit = np.zeros(free.shape, dtype=bool)
-        for runs in (rows, cols):
+        for runs, size in zip((rows, cols), sizes, strict=True):
             # the last slot stands for blocked cells (label -1) and stays False
-            marked = np.zeros(runs.max() + 2, dtype=bool)
+            marked = np.zeros(size, dtype=bool)
             marked[runs[reached]] = True
             marked[-1] = False
             hit |= marked[runs]
