@@ -410,6 +410,12 @@ class MoveGenerator:
             return None
         if "xy" not in piece.moves:  # an axis slide: drop the sub-eps wobble
             vx, vy = (vx, 0.0) if abs(vy) <= self.eps else (0.0, vy)
+        # the swept corridor is every place the piece passes: if anything overlaps it
+        # deeper than the tolerance the slide stops short (cheap, and cached for the
+        # blockers heuristic); the kernel's travel decides the rest
+        pieces, walls = self.way.blockers(state, i, 0)
+        if pieces or walls:
+            return None
         if float(scene.free_travels(i, [(vx, vy)])[0]) < length - self.eps:
             return None
         move = Translate(piece.id, vx, vy)
