@@ -1,4 +1,8 @@
-"""The blockers heuristic: its incremental evaluation must equal a fresh one, child by child."""
+"""The blockers heuristic: its incremental evaluation must equal a fresh one, child by child.
+
+A child reached by an idle move (a piece neither in a targeted piece's way nor in
+the way out of a blocker) carries the idle-move penalty on top.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +11,7 @@ import pytest
 from displace.model.io import load_riddle
 from displace.motion.generate import MoveGenerator
 from displace.motion.model import MoveModel
-from displace.planners.heuristics import HEURISTICS
+from displace.planners.heuristics import HEURISTICS, IDLE_MOVE
 
 RIDDLES = [
     "thesis/obstacles-6",
@@ -37,12 +41,29 @@ def _walk(gen: MoveGenerator, depth: int):
 def test_incremental_estimate_equals_a_fresh_one(name):
     gen = MoveGenerator(load_riddle(name), MoveModel.rich())
     incremental = HEURISTICS["blockers"](gen)
-    checked = moved_obstacle = 0
+    checked = moved_obstacle = idle = 0
     for parent, children in _walk(gen, 3):
         incremental.expand(parent)
         for child in children:
             fresh = HEURISTICS["blockers"](gen)  # no parent announced: computed from scratch
-            assert incremental(child) == pytest.approx(fresh(child), abs=1e-12), child
+            k = incremental._moved_obstacle(child)
+            penalty = IDLE_MOVE if k is not None and k not in incremental.relevant else 0.0
+            assert incremental(child) == pytest.approx(fresh(child) + penalty, abs=1e-12), child
             checked += 1
-            moved_obstacle += incremental._moved_obstacle(child) is not None
+            moved_obstacle += k is not None
+            idle += penalty > 0
     assert checked > 50 and moved_obstacle > 20
+    if name == "intro/boxes":  # far-away boxes are idle, the ones in the chimney are not
+        assert 0 < idle < moved_obstacle
+
+
+def test_idle_moves_on_boxes():
+    """On the boxes riddle, the pieces in M's way and around them matter, the far ones do not."""
+    gen = MoveGenerator(load_riddle("intro/boxes"), MoveModel.rich())
+    h = HEURISTICS["blockers"](gen)
+    start = gen.riddle.start_state()
+    h.expand(start)
+    names = {gen.riddle.pieces[k].id for k in h.relevant}
+    assert {"M", "B", "E"} <= names  # M and the two boxes in its chimney way
+    assert "F" in names  # in E's way out to the right
+    assert "C" not in names  # in nobody's way

@@ -62,7 +62,7 @@ class WayCheck:
         self._bodies: dict[tuple, tuple[list, tuple]] = {}
         self._pairs: dict[tuple, bool] = {}
         self._walls_cache: dict[tuple, int] = {}
-        self._exits: dict[tuple, bool] = {}
+        self._exits: dict[tuple, list] = {}
         # the outside of a convex border is tested edge by edge, of any other as wall parts
         border = world.riddle.border
         self._border_planes = _inward_planes(border) if world.convex_border else None
@@ -211,32 +211,71 @@ class WayCheck:
         """Whether piece ``j`` can leave way ``way`` of piece ``i`` in one straight slide.
 
         Only the walls, the border and piece ``i`` itself, where it stands, count
-        here (other pieces may still move away), and a piece that cannot slide is
-        given the benefit of the doubt (a turn may clear the way).  The distance to
-        leave is measured per axis, on the parts' extents: never less than the true
-        one.
+        here (other pieces may still move away; see :meth:`exits`), and a piece
+        that cannot slide is given the benefit of the doubt (a turn may clear the
+        way).
+        """
+        exits = self.exits(state, i, j, way)
+        return exits is None or bool(exits)
+
+    def exits(
+        self, state: State, i: int, j: int, way: int = 0
+    ) -> list[tuple[float, float, float, float]] | None:
+        """The boxes of the regions piece ``j`` sweeps leaving way ``way`` of piece ``i``, one per free slide.
+
+        A slide along an axis ``j`` slides on is free when no wall, no border and
+        not piece ``i`` (where it stands) stops it; ``None`` for a piece that
+        cannot slide.  The distance to leave is measured per axis, on the parts'
+        boxes: never less than the true one.  The parts' stretched boxes are tried
+        first (they hold the swept region, and are it for axis-aligned
+        rectangles); the swept region itself is built only when they meet
+        something.  Cached per pose pair.
         """
         piece = self.world.riddle.pieces[j]
         axes = [a for a, ok in ((0, piece.can_slide_x), (1, piece.can_slide_y)) if ok]
         if not axes:
-            return True
+            return None
         key = (i, state[i], way, j, state[j])
         hit = self._exits.get(key)
         if hit is None:
-            corridor = self._corridor(state, i, way)
-            parts = [part[0] for part in self._body(j, state[j])[0]]
+            corridor = [part[3] for part in self._corridor(state, i, way)[0]]
+            body = self._body(j, state[j])[0]
+            boxes = [part[2] for part in body]
             mover = self._body(i, state[i])
-            hit = False
+            # axis-aligned rectangles sweep exactly their stretched boxes
+            rectangles = all(len(part[0]) == 4 and not _oblique_normals(part[0]) for part in body)
+            hit = []
             for axis, sign in itertools.product(axes, (1.0, -1.0)):
-                need = sign * _leave_distance(corridor[0], parts, axis, sign, self.eps)
-                swept = _sweep(parts, [(need, 0.0) if axis == 0 else (0.0, need)])
-                if not self._walls_met(swept) and not _meets(swept, mover, self.eps):
-                    hit = True
-                    break
+                need = sign * _leave_distance(corridor, boxes, axis, sign, self.eps)
+                region = _box_region([_extended(box, axis, need) for box in boxes])
+                if self._walls_met(region) or _meets(region, mover, self.eps):
+                    if rectangles:
+                        continue
+                    shift = (need, 0.0) if axis == 0 else (0.0, need)
+                    swept = _sweep([part[0] for part in body], [shift])
+                    if self._walls_met(swept) or _meets(swept, mover, self.eps):
+                        continue
+                hit.append(region[1])
             if len(self._exits) > 500_000:
                 self._exits.clear()
             self._exits[key] = hit
         return hit
+
+    def exit_blockers(self, state: State, i: int, j: int, way: int = 0) -> frozenset[int]:
+        """The other pieces that may stand in the way of piece ``j``'s :meth:`exits` from way ``way`` of ``i``.
+
+        Every piece whose box meets an exit's box: a superset, cheap.
+        """
+        return frozenset(
+            k
+            for k in range(len(state))
+            if k != i
+            and k != j
+            and any(
+                _boxes_meet(box, self._body(k, state[k])[1], self.eps)
+                for box in self.exits(state, i, j, way) or ()
+            )
+        )
 
     def ways(self, state: State, i: int) -> list[tuple[int, int, frozenset[int], int]]:
         """Piece ``i``'s ways (:meth:`way_ids`) as (way, legs, pieces in it, wall parts in it)."""
@@ -246,25 +285,44 @@ class WayCheck:
         ]
 
 
-def _leave_distance(corridor: list, body: list, axis: int, sign: float, eps: float) -> float:
-    """How far ``body`` (its convex parts' points) must slide along ``sign`` × ``axis`` to be clear of the corridor parts.
+def _extended(box: tuple[float, float, float, float], axis: int, by: float) -> tuple:
+    """A box stretched by ``by`` (signed) along ``axis``: the box a slide of its contents sweeps."""
+    x0, y0, x1, y1 = box
+    if axis == 0:
+        return (x0, y0, x1 + by, y1) if by > 0 else (x0 + by, y0, x1, y1)
+    return (x0, y0, x1, y1 + by) if by > 0 else (x0, y0 + by, x1, y1)
 
-    Every corridor part whose extent across the slide overlaps a body part's must
-    end up behind it; measured on extents, so never less than the true distance.
+
+def _box_region(boxes: list[tuple[float, float, float, float]]) -> tuple[list, tuple]:
+    """Boxes as a region for :func:`_meets`: parts with no oblique normals."""
+    parts = [
+        ([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], [], [], (x0, y0, x1, y1))
+        for x0, y0, x1, y1 in boxes
+    ]
+    return parts, _union_box(boxes)
+
+
+def _boxes_meet(a: tuple, b: tuple, eps: float) -> bool:
+    """Whether two boxes overlap deeper than ``eps`` along both axes."""
+    return min(a[2], b[2]) - max(a[0], b[0]) > eps and min(a[3], b[3]) - max(a[1], b[1]) > eps
+
+
+def _leave_distance(corridor: list, body: list, axis: int, sign: float, eps: float) -> float:
+    """How far a body must slide along ``sign`` × ``axis`` to be clear of a corridor.
+
+    Both are given as their parts' boxes: every corridor part whose extent across
+    the slide overlaps a body part's must end up behind it; measured on boxes, so
+    never less than the true distance.
     """
     across = 1 - axis
     need = 0.0
-    for pts in body:
-        b_lo = min(q[across] for q in pts)
-        b_hi = max(q[across] for q in pts)
-        b_back = min(sign * q[axis] for q in pts)
-        for hull, *_ in corridor:
-            if (
-                min(b_hi, max(q[across] for q in hull)) - max(b_lo, min(q[across] for q in hull))
-                <= eps
-            ):
+    for box in body:
+        b_lo, b_hi = box[across], box[across + 2]
+        b_back = box[axis] if sign > 0 else -box[axis + 2]
+        for c in corridor:
+            if min(b_hi, c[across + 2]) - max(b_lo, c[across]) <= eps:
                 continue
-            need = max(need, max(sign * q[axis] for q in hull) - b_back)
+            need = max(need, (c[axis + 2] if sign > 0 else -c[axis]) - b_back)
     return need
 
 

@@ -108,6 +108,13 @@ def gauss(gen: MoveGenerator, sigma: float | None = None, samples: int = 16) -> 
     return h
 
 
+#: added to the estimate after an idle move: one of a piece that is neither in a targeted
+#: piece's way nor in the way of a blocker's slide out.  Such a move is most likely
+#: wasted; more than half a move, so that weighted A* (weight 2) tries it only after
+#: one more of the moves that may help.
+IDLE_MOVE = 0.75
+
+
 class _BlockersHeuristic:
     """Ours: moves still needed by the targeted pieces and by what blocks their way.
 
@@ -140,17 +147,32 @@ class _BlockersHeuristic:
         self.parent: State | None = None
         #: the expanded state's estimate per targeted piece, taken apart (see :meth:`expand`)
         self.parts: list[_Estimate] = []
+        #: the pieces whose moves from the expanded state are not idle
+        self.relevant: frozenset[int] = frozenset()
 
     def expand(self, state: State) -> None:
         """Take the estimate of ``state`` apart, so that its children are cheap to estimate."""
         self.parent = state
         self.parts = [self._estimate(state, i, t, every_way=True) for i, t in self.targets]
+        self.relevant = self._relevant(state)
 
     def __call__(self, state: State) -> float:
         k = self._moved_obstacle(state)
         if k is None:
             return sum(self._estimate(state, i, t).value for i, t in self.targets)
-        return sum(self._with_moved(part, state, k) for part in self.parts)
+        idle = 0.0 if k in self.relevant else IDLE_MOVE
+        return sum(self._with_moved(part, state, k) for part in self.parts) + idle
+
+    def _relevant(self, state: State) -> frozenset[int]:
+        """The pieces whose moves may help at ``state``: the targeted ones, those in their ways
+        and those in the way of a blocker's slides out (see :meth:`WayCheck.exits`)."""
+        relevant = set(self.target_ids)
+        for part in self.parts:
+            for n, _, costs in part.ways:
+                for j in costs:
+                    relevant.add(j)
+                    relevant |= self.way.exit_blockers(state, part.piece, j, n)
+        return frozenset(relevant)
 
     def _with_moved(self, part: _Estimate, state: State, k: int) -> float:
         """``part`` (of the expanded state) after obstacle ``k`` moved to its pose in ``state``.
