@@ -19,9 +19,9 @@ the true minimum number of straight moves.
 Search: weighted A* (``f = g + 2 h``) on the ``blockers`` heuristic (moves still
 needed by the main piece along its cheapest straight or L-shaped way, at least
 as many legs as the walls force, plus one per piece in that way — two if the
-walls leave it no single slide out), one move = cost 1; the weight keeps the
-search moving across plateaus of equal estimates, where greedy best-first gets
-lost.
+walls leave it no single slide out; three quarters more after an idle move of a
+piece in nobody's way), one move = cost 1; the weight keeps the search moving
+across plateaus of equal estimates, where greedy best-first gets lost.
 
 Tiers: the first graph is coarse — slides stop only at contact and at target
 lines, rotations only go to the target angle or (for an obstacle that can only

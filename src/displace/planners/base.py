@@ -123,7 +123,9 @@ class Planner(ABC):
     ) -> Solution:
         """:meth:`solve` on a given graph (planners with several graphs call it in turn)."""
         search = search or self.default_search
-        heuristic = heuristic or self.default_heuristic
+        # breadth-first and Dijkstra order by moves or cost alone; an estimate is only
+        # worth computing for them when asked for (it can still prune dead ends)
+        heuristic = heuristic or ("zero" if search in _OPTIMAL_SEARCHES else self.default_heuristic)
         algorithm = get_search(search)
         h = get_heuristic(heuristic)(graph.generator)
         options = self.search_options(search)

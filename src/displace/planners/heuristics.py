@@ -17,7 +17,8 @@ its kernel view and its targets) and returns ``h(state) -> float``:
   that blocks that way (every blocking piece must move at least once), plus one
   if a wall or the border blocks it (a detour); one more if its angle is wrong; a small
   tie-break by distance.  It counts exactly the moves the thesis's heuristic
-  cannot see: those of the obstacles.
+  cannot see: those of the obstacles.  After an *idle* move — of a piece in no
+  such way and not in the way out of a piece that is — it adds :data:`IDLE_MOVE`.
 
 Examples
 --------
@@ -127,7 +128,10 @@ class _BlockersHeuristic:
     (:class:`~displace.planners.legs.LegMap`, when walls or a non-convex border
     can force detours).  Evaluated incrementally: the search announces the state
     it expands (:meth:`expand`), and a child that differs
-    from it in one obstacle only re-checks that obstacle against the ways.
+    from it in one obstacle only re-checks that obstacle against the ways.  That
+    child pays :data:`IDLE_MOVE` when the obstacle is in no way and in the way of
+    no blocker's slide out: moves that may help are tried first (the thesis's
+    fList prunes what is not in the way; here it is only put back).
     """
 
     def __init__(self, gen: MoveGenerator) -> None:
