@@ -156,6 +156,8 @@ class SlidingBlockGenerator(MoveGenerator):
         if self._use_masks:
             for x0, x1, y0, y1 in self._walls:
                 self._wall_mask |= self._cell_mask(x1 - x0, y1 - y0, x0, y0)
+        #: per piece: the lattice cell of each pose seen (see :meth:`state_key`)
+        self._cells: list[dict[Pose, tuple[int, int]]] = [{} for _ in r.pieces]
         key = StateKey(r)
         self.key_groups = key.groups
         self.key_singles = key.singles
@@ -167,11 +169,19 @@ class SlidingBlockGenerator(MoveGenerator):
         of this generator share a key exactly when they share a ``StateKey`` (angles never
         change here, so they are left out).
         """
-        ix, iy = self._inv
-        cells = [
-            (round((p.x + ox) * ix), round((p.y + oy) * iy))
-            for p, (ox, oy) in zip(state, self._offset, strict=True)
-        ]
+        memo = self._cells
+        try:  # the poses of the pieces that did not move were seen before: one lookup each
+            cells = [known[p] for known, p in zip(memo, state, strict=True)]
+        except KeyError:
+            ix, iy = self._inv
+            cells = []
+            for known, p, (ox, oy) in zip(memo, state, self._offset, strict=True):
+                cell = known.get(p)
+                if cell is None:
+                    if len(known) > 100_000:
+                        known.clear()
+                    cell = known[p] = (round((p.x + ox) * ix), round((p.y + oy) * iy))
+                cells.append(cell)
         singles = tuple([cells[i] for i in self.key_singles])
         if not self.key_groups:
             return singles
