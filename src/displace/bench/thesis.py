@@ -216,7 +216,9 @@ def run_case(
         "thesis_fastest_s": thesis[0] if thesis else None,
         "thesis_slowest_s": thesis[1] if thesis else None,
         "thesis_median_s": thesis[2] if thesis else THESIS_NOTES.get((short, planner)),
-        "ratio": round(thesis[2] / median, 1) if thesis and median > 0 and status == "solved" else None,
+        "ratio": round(thesis[2] / median, 1)
+        if thesis and median > 0 and status == "solved"
+        else None,
         "times_s": [round(t, 6) for t in times],
     }
     return row
@@ -274,6 +276,8 @@ def format_table(rows: Sequence[dict[str, Any]]) -> str:
     riddle = None
     for r in rows:
         if r["riddle"] != riddle:
+            if riddle is not None:
+                out += _versus_best([q for q in rows if q["riddle"] == riddle])
             riddle = r["riddle"]
             if out:
                 out.append("")
@@ -286,12 +290,37 @@ def format_table(rows: Sequence[dict[str, Any]]) -> str:
             f" {_fmt(r.get('thesis_median_s'), 9)} {_fmt(f'{ratio:g}x' if ratio else None, 8)}"
             f" | {_fmt(r.get('verify_s'), 7)} {_fmt(r.get('expanded'), 8)} {_fmt(r.get('moves'), 5)}"
         )
+    if riddle is not None:
+        out += _versus_best([q for q in rows if q["riddle"] == riddle])
     out.append("")
     out.append(
         "seconds; ours = planner.solve alone (fresh planner per run), verify = verifier on its answer;"
-        " ratio = thesis median / our median; thesis figures: thesis.md Tables 5.1-5.4"
+        " ratio = thesis median / our median; thesis figures: thesis.md Tables 5.1-5.4;"
+        " auto / best = auto's median over the fastest solving thesis planner's"
     )
     return "\n".join(out)
+
+
+def _versus_best(rows: Sequence[dict[str, Any]]) -> list[str]:
+    """One line comparing auto with the fastest of the thesis's planners that solved the riddle.
+
+    >>> rows = [dict(planner="auto", status="solved", median_s=0.9),
+    ...         dict(planner="flist", status="solved", median_s=1.2),
+    ...         dict(planner="fcell", status="unsolvable", median_s=0.1)]
+    >>> _versus_best(rows)
+    ['auto / best = 0.75 (flist 1.2 s)']
+    >>> _versus_best(rows[:1] + rows[2:])
+    ['auto / best: auto solved it, no thesis planner did']
+    """
+    auto = [r for r in rows if r["planner"] == "auto"]
+    others = [r for r in rows if r["planner"] != "auto" and r["status"] == "solved"]
+    if not auto or auto[0]["status"] != "solved" or len(auto) == len(rows):
+        return []
+    if not others:
+        return ["auto / best: auto solved it, no thesis planner did"]
+    best = min(others, key=lambda r: r["median_s"])
+    ratio = auto[0]["median_s"] / best["median_s"]
+    return [f"auto / best = {ratio:.2f} ({best['planner']} {best['median_s']:.3g} s)"]
 
 
 def write_results(
@@ -313,8 +342,15 @@ def write_results(
         w = csv.DictWriter(fh, fieldnames=list(COLUMNS))
         w.writeheader()
         for r in rows:
-            w.writerow({k: (" ".join(map(str, r[k])) if k == "times_s" else r.get(k)) for k in COLUMNS})
-    doc = {"machine": meta, "settings": settings or {}, "columns": list(COLUMNS), "rows": list(rows)}
+            w.writerow(
+                {k: (" ".join(map(str, r[k])) if k == "times_s" else r.get(k)) for k in COLUMNS}
+            )
+    doc = {
+        "machine": meta,
+        "settings": settings or {},
+        "columns": list(COLUMNS),
+        "rows": list(rows),
+    }
     json_path.write_text(json.dumps(doc, indent=1) + "\n", encoding="utf-8")
     return csv_path, json_path
 
@@ -348,12 +384,24 @@ def plot_figure_55(rows: Sequence[dict[str, Any]], path: Path) -> Path | None:
     for planner, pts in by.items():
         xs = sorted(pts)
         ys = [statistics.median(pts[x]) for x in xs]
-        ax.plot(xs, ys, "-", marker=marks.get(planner, "o"), color=colours.get(planner),
-                label=f"{planner} (ours)")
+        ax.plot(
+            xs,
+            ys,
+            "-",
+            marker=marks.get(planner, "o"),
+            color=colours.get(planner),
+            label=f"{planner} (ours)",
+        )
     for planner, pts in gave.items():
         xs, ys = zip(*pts, strict=True)
-        ax.scatter(xs, ys, marker="x", color=colours.get(planner), s=60,
-                   label=f"{planner} (ours, gave up at budget)")
+        ax.scatter(
+            xs,
+            ys,
+            marker="x",
+            color=colours.get(planner),
+            s=60,
+            label=f"{planner} (ours, gave up at budget)",
+        )
     for planner in ("plist", "flist", "fcell"):
         pts = {}
         for short, n in OBJECTS.items():
@@ -362,12 +410,21 @@ def plot_figure_55(rows: Sequence[dict[str, Any]], path: Path) -> Path | None:
                 pts.setdefault(n, []).append(t[2])
         xs = sorted(pts)
         ys = [statistics.median(pts[x]) for x in xs]
-        ax.plot(xs, ys, "--", marker=marks[planner], mfc="none", color=colours[planner],
-                label=f"{planner} (thesis)")
+        ax.plot(
+            xs,
+            ys,
+            "--",
+            marker=marks[planner],
+            mfc="none",
+            color=colours[planner],
+            label=f"{planner} (thesis)",
+        )
     ax.set_yscale("log")
     ax.set_xlabel("movable objects besides the main piece (rotation/translation = 1)")
     ax.set_ylabel("median seconds (log)")
-    ax.set_title("Time vs objects, after thesis Figure 5.5 (1 object: median of rotation, translation)")
+    ax.set_title(
+        "Time vs objects, after thesis Figure 5.5 (1 object: median of rotation, translation)"
+    )
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, ncol=2)
     fig.tight_layout()

@@ -291,40 +291,17 @@ class TurnedDepth:
         fv = _padded([[(x - cx, y - cy) for x, y in part] for part in fixed])
         mn, fn = _padded([_normals(v) for v in mv]), _padded([_normals(v) for v in fv])
         pairs = [(p, q) for p in range(len(mv)) for q in range(len(fv))]
-        # the moving normals on the fixed vertices, (fixed vertex, moving normal, pair)
-        on_moving = [
-            (nx * vx + ny * vy, nx * vy - ny * vx)
-            for m in range(len(fv[0]))
-            for k in range(len(mn[0]))
-            for p, q in pairs
-            for (nx, ny), (vx, vy) in ((mn[p][k], fv[q][m]),)
-        ]
-        self._on_moving = np.array(on_moving).reshape(-1, 2)
+        swapped = [(q, p) for p, q in pairs]
+        # the moving normals on the fixed vertices; turning keeps the moving parts'
+        # extents on their own normals
+        self._on_moving = _dot_cross(mn, fv, pairs, 1.0)
         self._moving_shape = (len(fv[0]), len(mn[0]), len(pairs))
-        # turning keeps the moving parts' extents on their own normals: (normal, pair, 1)
-        own = [
-            [[nx * x + ny * y for x, y in mv[p]] for p, _ in pairs for nx, ny in (mn[p][k],)]
-            for k in range(len(mn[0]))
-        ]
-        self._moving_lo = np.array([[min(r) for r in row] for row in own])[..., None]
-        self._moving_hi = np.array([[max(r) for r in row] for row in own])[..., None]
-        # the fixed normals on the moving vertices, (moving vertex, fixed normal, pair);
-        # a fixed normal sees a vertex turned by θ at cos θ·dot - sin θ·cross
-        on_fixed = [
-            (nx * vx + ny * vy, ny * vx - nx * vy)
-            for k in range(len(mv[0]))
-            for m in range(len(fn[0]))
-            for p, q in pairs
-            for (nx, ny), (vx, vy) in ((fn[q][m], mv[p][k]),)
-        ]
-        self._on_fixed = np.array(on_fixed).reshape(-1, 2)
+        self._moving_lo, self._moving_hi = _own_extents(mn, mv, [p for p, _ in pairs])
+        # the fixed normals on the moving vertices: a fixed normal sees a vertex turned
+        # by θ at cos θ·dot - sin θ·cross
+        self._on_fixed = _dot_cross(fn, mv, swapped, -1.0)
         self._fixed_shape = (len(mv[0]), len(fn[0]), len(pairs))
-        theirs = [
-            [[nx * x + ny * y for x, y in fv[q]] for _, q in pairs for nx, ny in (fn[q][m],)]
-            for m in range(len(fn[0]))
-        ]
-        self._fixed_lo = np.array([[min(r) for r in row] for row in theirs])[..., None]
-        self._fixed_hi = np.array([[max(r) for r in row] for row in theirs])[..., None]
+        self._fixed_lo, self._fixed_hi = _own_extents(fn, fv, [q for _, q in pairs])
 
     def depth(self, angles: ArrayLike) -> Array:
         """The deepest overlap of any moving part with any fixed part at each angle (radians).
@@ -363,3 +340,30 @@ def _padded(rows: list[list[tuple[float, float]]]) -> list[list[tuple[float, flo
     """Rows of points made equally long by repeating each row's last point (changes no extent)."""
     k = max(len(r) for r in rows)
     return [r + [r[-1]] * (k - len(r)) for r in rows]
+
+
+def _dot_cross(normals: list, verts: list, pairs: list, sign: float) -> Array:
+    """``(n·v, sign · n×v)`` for part ``a``'s normals and part ``b``'s vertices of each pair ``(a, b)``.
+
+    Laid out (vertex, normal, pair) and flattened to ``(n, 2)``.
+    """
+    return np.array(
+        [
+            (nx * vx + ny * vy, sign * (nx * vy - ny * vx))
+            for v in range(len(verts[0]))
+            for e in range(len(normals[0]))
+            for a, b in pairs
+            for (nx, ny), (vx, vy) in ((normals[a][e], verts[b][v]),)
+        ]
+    ).reshape(-1, 2)
+
+
+def _own_extents(normals: list, verts: list, parts: list[int]) -> tuple[Array, Array]:
+    """Each listed part's min and max on its own normals: ``(normal, len(parts), 1)`` each."""
+    proj = [
+        [[nx * x + ny * y for x, y in verts[p]] for p in parts for nx, ny in (normals[p][e],)]
+        for e in range(len(normals[0]))
+    ]
+    lo = np.array([[min(r) for r in row] for row in proj])[..., None]
+    hi = np.array([[max(r) for r in row] for row in proj])[..., None]
+    return lo, hi
