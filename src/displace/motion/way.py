@@ -467,7 +467,17 @@ def _extents(poly: list, normals: list) -> list[tuple[float, float]]:
 
 
 def _sat_overlap(pa: list, na: list, ea: list, pb: list, nb: list, eps: float) -> bool:
-    """Separating axes; ``ea`` holds A's own extents on its axes ``na`` (computed once)."""
+    """Separating axes; ``ea`` holds A's own extents on its axes ``na`` (computed once).
+
+    B's axes go first when there are fewer of them: any separating axis ends the test.
+    """
+    if len(nb) < len(na):
+        for nx, ny in nb:
+            a = [nx * x + ny * y for x, y in pa]
+            b = [nx * x + ny * y for x, y in pb]
+            if min(max(a), max(b)) - max(min(a), min(b)) <= eps:
+                return False
+        nb = []
     for (nx, ny), (a_lo, a_hi) in zip(na, ea, strict=True):
         b = [nx * x + ny * y for x, y in pb]
         if min(a_hi, max(b)) - max(a_lo, min(b)) <= eps:
