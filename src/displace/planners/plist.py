@@ -16,7 +16,10 @@ over it (``delta`` = 5e-5 of the riddle's size; the thesis used 0.001 units in i
 riddle's step (checked continuously); the target test.  Cost 0.1 per move, A*
 with the thesis's heuristic.  The extended lines of objects far from the way are
 its "ghost planes" (Figure 5.6): pList must stop at each of them, which is what
-makes it slow.
+makes it slow.  Every stop is ``delta`` off an edge, so a piece never stands
+level with a gap exactly its own width: in sliding-block puzzles (Klotski, Rush
+Hour; the thesis never ran pList on them) it exhausts a handful of cells and
+answers "unsolvable" under this move model.
 
 Speed: pList generates about sixty children per expansion, and each needs its
 cell key and, when expanded, its border stops.  A child differs from its parent
