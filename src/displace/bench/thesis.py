@@ -1,8 +1,9 @@
 """The thesis benchmark: its riddles x the planners x N runs, laid out as Tables 5.1-5.4.
 
 Each run builds a fresh planner object (``get_planner(name)(riddle)``) and times
-``planner.solve(budget=...)`` alone - the planner's search without :func:`displace.api.solve`'s
-clean-up and verification.  The verifier's time on the found solution is measured
+``planner.solve(budget=...)`` alone - the planner's search without
+:func:`displace.api.solve`'s clean-up and verification - after one untimed
+warm-up solve per planner (:data:`WARM_UP`).  The verifier's time on the found solution is measured
 separately (``verify_s``).  A case that gives up (its budget ran out) in the first run
 is not repeated.
 
@@ -53,6 +54,8 @@ THESIS_RIDDLES = (
     "thesis/counterheuristic",
 )
 PLANNERS = ("plist", "flist", "fcell", "auto")
+#: solved once by every planner before anything is timed (see :func:`run_thesis`)
+WARM_UP = "thesis/translation"
 
 #: (fastest, slowest, median) seconds per riddle and planner, from thesis.md Tables 5.1-5.4
 THESIS_TABLES: dict[str, dict[str, tuple[float, float, float]]] = {
@@ -233,7 +236,15 @@ def run_thesis(
     overrides: dict[str, tuple[int, float]] | None = None,
     log: Callable[[str], None] | None = None,
 ) -> list[dict[str, Any]]:
-    """Every riddle x planner case; ``overrides`` maps a planner to its own (runs, budget)."""
+    """Every riddle x planner case; ``overrides`` maps a planner to its own (runs, budget).
+
+    Each planner first solves a small riddle once, untimed, so that the first case
+    timed does not pay for the process's first calls (lazy imports, numpy's
+    first-use set-up) while the others do not.
+    """
+    planners = list(planners)
+    for planner in planners:
+        get_planner(planner)(load_riddle(WARM_UP)).solve(budget=Budget(seconds=10))
     rows = []
     for name in riddles or THESIS_RIDDLES:
         for planner in planners:

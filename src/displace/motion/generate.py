@@ -121,6 +121,7 @@ class MoveGenerator:
         self.targets = {self.riddle.index(t.piece): t for t in self.riddle.targets}
         self.calls = 0
         self._clearing: dict[tuple, list[float]] = {}  # clearing turns by the poses they depend on
+        self._in_the_way: tuple[State, frozenset[int]] | None = None
         self._turners = [i for i in self.movers if self._may_turn(i)]
         self._turner_set = frozenset(self._turners)
         static_pts = np.concatenate([np.concatenate(s.parts) for s in self.world.static])
@@ -281,6 +282,26 @@ class MoveGenerator:
         """The ways of the targeted pieces to their targets (shared with the blockers heuristic)."""
         return WayCheck(self.world, self.targets)
 
+    def in_the_way(self, state: State) -> frozenset[int]:
+        """The pieces whose moves may help at ``state``: the targeted ones, those in their ways
+        and those in the way of such a blocker's slides out (:meth:`WayCheck.exit_blockers`).
+
+        The last state asked about is remembered: the search and the heuristic ask in turn.
+        """
+        last = self._in_the_way
+        if last is not None and last[0] is state:
+            return last[1]
+        way = self.way
+        found = set(self.targets)
+        for i in self.targets:
+            for n in way.way_ids(state, i):
+                for j in way.blockers(state, i, n)[0]:
+                    found.add(j)
+                    found |= way.exit_blockers(state, i, j, n)
+        result = frozenset(found)
+        self._in_the_way = (state, result)
+        return result
+
     def _rotation_stops(
         self, i: int, pose: Pose, ccw: float, cw: float, state: State | None = None
     ) -> list[float]:
@@ -360,14 +381,19 @@ class MoveGenerator:
     def successors(self, state: State) -> list[tuple[Move, State]]:
         """Every move one piece can make from ``state``, with the state it leads to."""
         self.calls += 1
-        if not self.movers:
+        movers, turners = self.movers, self._turners
+        if self.model.in_the_way_only:
+            helping = self.in_the_way(state)
+            movers = [i for i in movers if i in helping]
+            turners = [i for i in turners if i in helping]
+        if not movers:
             return []
         pieces = self.riddle.pieces
         scene = self.world.scene(state)
-        centres = np.array([(state[i].x, state[i].y) for i in self.movers])
-        batch = scene.all_moves(self.movers, centres=centres, turners=self._turners)
+        centres = np.array([(state[i].x, state[i].y) for i in movers])
+        batch = scene.all_moves(movers, centres=centres, turners=turners)
         out: list[tuple[Move, State]] = []
-        for row, i in enumerate(self.movers):
+        for row, i in enumerate(movers):
             piece, pose = pieces[i], state[i]
             x0, y0, x1, y1 = scene.bodies[i].bounds
             for k, (dx, dy) in enumerate(AXIS_DIRECTIONS.tolist()):

@@ -36,6 +36,11 @@ Rotations (always checked continuously by the kernel):
 * ``clear-fixed`` — the same, only for obstacles that cannot slide (turning is
   their only way out of the way; cheaper than ``clear``).
 
+With ``in_the_way_only`` only some pieces move: the targeted ones, those in
+their ways to the targets and those in the way of such a blocker's slides out
+(:meth:`~displace.motion.generate.MoveGenerator.in_the_way`) — the thesis's
+fList idea of pruning what is not in the way, applied to whole pieces.
+
 Examples
 --------
 >>> MoveModel.thesis().describe(1.0)
@@ -59,6 +64,7 @@ class MoveModel:
     slide_stops: frozenset[str] = frozenset({"contact"})
     rotations: frozenset[str] = frozenset({"step"})
     straight_to_target: bool = True
+    in_the_way_only: bool = False
 
     def __post_init__(self) -> None:
         for name, allowed, given in (
@@ -106,6 +112,8 @@ class MoveModel:
         text += "; rotations " + (_join(rots) if rots else "none")
         if self.straight_to_target:
             text += "; a piece with a target moves straight onto it when that way is free"
+        if self.in_the_way_only:
+            text += "; only the targeted pieces and the pieces in their way move"
         return text
 
 

@@ -23,7 +23,8 @@ walls leave it no single slide out; three quarters more after an idle move of a
 piece in nobody's way), one move = cost 1; the weight keeps the search moving
 across plateaus of equal estimates, where greedy best-first gets lost.
 
-Tiers: the first graph is coarse — slides stop only at contact and at target
+Tiers: the first graph is coarse — only the main piece, the pieces in its way
+and those in their way out move; slides stop only at contact and at target
 lines, rotations only go to the target angle or (for an obstacle that can only
 turn) until it clears the main piece's way — and solves most riddles in a
 handful of expansions.  When a tier is exhausted or has used its share of
@@ -141,7 +142,10 @@ class Auto(Planner):
                 self.tiers = [self.complete]
                 return self.complete
         coarse = MoveModel(
-            frozenset({"contact", "target"}), frozenset({"target", "clear-fixed"}), True
+            frozenset({"contact", "target"}),
+            frozenset({"target", "clear-fixed"}),
+            True,
+            in_the_way_only=True,
         )
         openings = MoveModel(
             frozenset({"contact", "target", "turn", "recess"}),

@@ -158,7 +158,7 @@ class _BlockersHeuristic:
         """Take the estimate of ``state`` apart, so that its children are cheap to estimate."""
         self.parent = state
         self.parts = [self._estimate(state, i, t, every_way=True) for i, t in self.targets]
-        self.relevant = self._relevant(state)
+        self.relevant = self.gen.in_the_way(state)
 
     def __call__(self, state: State) -> float:
         k = self._moved_obstacle(state)
@@ -166,17 +166,6 @@ class _BlockersHeuristic:
             return sum(self._estimate(state, i, t).value for i, t in self.targets)
         idle = 0.0 if k in self.relevant else IDLE_MOVE
         return sum(self._with_moved(part, state, k) for part in self.parts) + idle
-
-    def _relevant(self, state: State) -> frozenset[int]:
-        """The pieces whose moves may help at ``state``: the targeted ones, those in their ways
-        and those in the way of a blocker's slides out (see :meth:`WayCheck.exits`)."""
-        relevant = set(self.target_ids)
-        for part in self.parts:
-            for n, _, costs in part.ways:
-                for j in costs:
-                    relevant.add(j)
-                    relevant |= self.way.exit_blockers(state, part.piece, j, n)
-        return frozenset(relevant)
 
     def _with_moved(self, part: _Estimate, state: State, k: int) -> float:
         """``part`` (of the expanded state) after obstacle ``k`` moved to its pose in ``state``.
