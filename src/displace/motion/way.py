@@ -8,7 +8,11 @@ the convex hulls of each of the piece's parts at the two ends of each leg; an
 object blocks when its interior meets that corridor (separating axes with the
 riddle's tolerance).  The blockers heuristic counts these objects on the best
 way, and the move generator's "clear" rotations turn an obstacle until it no
-longer blocks the straight way.  Pure Python on a few small polygons beats
+longer blocks the straight way (one :class:`~displace.geometry.packed.TurnedDepth`
+scan over all angles).  A blocker's *exits* are its slides out of the corridor
+that only walls, the border and the targeted piece itself could stop: none
+means the walls pin it, and the pieces standing in its exits are in the way
+too (:meth:`WayCheck.exit_blockers`).  Pure Python on a few small polygons beats
 numpy's call overhead here, and results are cached per pose pair, so moving one
 obstacle re-checks one pair.
 
