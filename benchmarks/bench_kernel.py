@@ -21,6 +21,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 from displace.geometry.batch import AXIS_DIRECTIONS, Scene
 from displace.geometry.contact import free_angle, free_travel
 from displace.geometry.decompose import outside_parts
+from displace.geometry.packed import TurnedDepth
 from displace.geometry.shape import Shape
 from displace.geometry.tolerance import Tolerance
 from displace.model.io import load_riddle
@@ -135,6 +136,15 @@ def main() -> None:
                  median_us(lambda: body.transformed(0.3, (1.0, 2.0), (0.5, 0.5)))))
     rows.append(("Shape.transformed, translation",
                  median_us(lambda: body.transformed(0.0, (1.0, 2.0), (0.5, 0.5)))))
+    # the "clear" turn scan of thesis/rotation's start: O's bar turned 5..360 degrees both
+    # ways against M's straight corridor (a 6-gon), as MoveGenerator runs it
+    bar = [rect(7.0, 2.0, 1.0, 6.0)]
+    corridor = [[(2.0, 4.0), (3.0, 4.0), (13.0, 6.0), (13.0, 8.0), (12.0, 8.0), (2.0, 6.0)]]
+    turns = np.radians(np.concatenate([5.0 * np.arange(1, 73), -5.0 * np.arange(1, 73)]))
+    rows.append(("TurnedDepth build (bar vs 6-gon)",
+                 median_us(lambda: TurnedDepth(bar, corridor, (7.5, 5.0)))))
+    turned = TurnedDepth(bar, corridor, (7.5, 5.0))
+    rows.append(("TurnedDepth.depth, 144 angles", median_us(lambda: turned.depth(turns))))
     rows.append(("World(thesis/obstacles-12)",
                  median_us(lambda: World(load_riddle("thesis/obstacles-12")), repeat=5)))
     width = max(len(name) for name, _ in rows)

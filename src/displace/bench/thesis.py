@@ -3,9 +3,9 @@
 Each run builds a fresh planner object (``get_planner(name)(riddle)``) and times
 ``planner.solve(budget=...)`` alone - the planner's search without
 :func:`displace.api.solve`'s clean-up and verification - after one untimed
-warm-up solve per planner (:data:`WARM_UP`).  The verifier's time on the found solution is measured
-separately (``verify_s``).  A case that gives up (its budget ran out) in the first run
-is not repeated.
+warm-up solve per planner (:data:`WARM_UP`).  The verifier's time on the found
+solution is measured separately (``verify_s``).  A case that gives up (its
+budget ran out) in the first run is not repeated.
 
 The thesis's own figures (:data:`THESIS_TABLES`) are transcribed from
 ``shared/thesis/thesis.md``, chapter 5, Tables 5.1 (rotation, translation), 5.2
@@ -17,6 +17,7 @@ The thesis's own figures (:data:`THESIS_TABLES`) are transcribed from
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 import statistics
 import time
@@ -284,25 +285,11 @@ def format_table(rows: Sequence[dict[str, Any]]) -> str:
         f" | {'verify':>7} {'expanded':>8} {'moves':>5}"
     )
     out: list[str] = []
-    riddle = None
-    for r in rows:
-        if r["riddle"] != riddle:
-            if riddle is not None:
-                out += _versus_best([q for q in rows if q["riddle"] == riddle])
-            riddle = r["riddle"]
-            if out:
-                out.append("")
-            out += [f"== {riddle} ==", head]
-        ratio = r.get("ratio")
-        out.append(
-            f"{r['planner']:8} {str(r['status'])[:8]:>8} {r['runs']:>4}"
-            f" {_fmt(r['fastest_s'])} {_fmt(r['slowest_s'])} {_fmt(r['median_s'])}"
-            f" | {_fmt(r.get('thesis_fastest_s'))} {_fmt(r.get('thesis_slowest_s'))}"
-            f" {_fmt(r.get('thesis_median_s'), 9)} {_fmt(f'{ratio:g}x' if ratio else None, 8)}"
-            f" | {_fmt(r.get('verify_s'), 7)} {_fmt(r.get('expanded'), 8)} {_fmt(r.get('moves'), 5)}"
-        )
-    if riddle is not None:
-        out += _versus_best([q for q in rows if q["riddle"] == riddle])
+    for riddle, group in itertools.groupby(rows, key=lambda r: r["riddle"]):
+        cases = list(group)
+        if out:
+            out.append("")
+        out += [f"== {riddle} ==", head, *map(_table_row, cases), *_versus_best(cases)]
     out.append("")
     out.append(
         "seconds; ours = planner.solve alone (fresh planner per run), verify = verifier on its answer;"
@@ -310,6 +297,18 @@ def format_table(rows: Sequence[dict[str, Any]]) -> str:
         " auto / best = auto's median over the fastest solving thesis planner's"
     )
     return "\n".join(out)
+
+
+def _table_row(r: dict[str, Any]) -> str:
+    """One case as a line of :func:`format_table`."""
+    ratio = r.get("ratio")
+    return (
+        f"{r['planner']:8} {str(r['status'])[:8]:>8} {r['runs']:>4}"
+        f" {_fmt(r['fastest_s'])} {_fmt(r['slowest_s'])} {_fmt(r['median_s'])}"
+        f" | {_fmt(r.get('thesis_fastest_s'))} {_fmt(r.get('thesis_slowest_s'))}"
+        f" {_fmt(r.get('thesis_median_s'), 9)} {_fmt(f'{ratio:g}x' if ratio else None, 8)}"
+        f" | {_fmt(r.get('verify_s'), 7)} {_fmt(r.get('expanded'), 8)} {_fmt(r.get('moves'), 5)}"
+    )
 
 
 def _versus_best(rows: Sequence[dict[str, Any]]) -> list[str]:

@@ -28,6 +28,7 @@ __all__ = [
     "TurnedDepth",
     "fold",
     "gaps",
+    "outward_normals",
     "pack",
     "projections",
     "repad",
@@ -289,7 +290,10 @@ class TurnedDepth:
         cx, cy = centre
         mv = _padded([[(x - cx, y - cy) for x, y in part] for part in moving])
         fv = _padded([[(x - cx, y - cy) for x, y in part] for part in fixed])
-        mn, fn = _padded([_normals(v) for v in mv]), _padded([_normals(v) for v in fv])
+        mn, fn = (
+            _padded([outward_normals(v) for v in mv]),
+            _padded([outward_normals(v) for v in fv]),
+        )
         pairs = [(p, q) for p in range(len(mv)) for q in range(len(fv))]
         swapped = [(q, p) for p, q in pairs]
         # the moving normals on the fixed vertices; turning keeps the moving parts'
@@ -324,15 +328,28 @@ class TurnedDepth:
         return pair.max(axis=0)
 
 
-def _normals(poly: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
-    """Unit outward normals of a convex CCW polygon's edges (zero-length edges skipped)."""
+def outward_normals(
+    poly: Sequence[tuple[float, float]], oblique_only: bool = False
+) -> list[tuple[float, float]]:
+    """Unit outward normals of a convex CCW polygon's edges, as plain tuples.
+
+    Zero-length edges have none.  With ``oblique_only`` the axis-parallel edges are
+    left out too: a test that has already compared bounding boxes has tried the x
+    and y axes.
+
+    >>> outward_normals([(0, 0), (1, 0), (0, 1)])
+    [(0.0, -1.0), (0.7071067811865475, 0.7071067811865475), (-1.0, 0.0)]
+    >>> outward_normals([(0, 0), (1, 0), (0, 1)], oblique_only=True)
+    [(0.7071067811865475, 0.7071067811865475)]
+    """
     out = []
     n = len(poly)
     for k in range(n):
         (x0, y0), (x1, y1) = poly[k], poly[(k + 1) % n]
+        if (x0 == x1 and y0 == y1) or (oblique_only and (x0 == x1 or y0 == y1)):
+            continue
         length = math.hypot(x1 - x0, y1 - y0)
-        if length > 0.0:
-            out.append(((y1 - y0) / length, (x0 - x1) / length))
+        out.append(((y1 - y0) / length, (x0 - x1) / length))
     return out
 
 

@@ -38,7 +38,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..geometry.constructive import edge_lines
-from ..geometry.packed import TurnedDepth
+from ..geometry.packed import TurnedDepth, outward_normals
 from ..geometry.polygon import signed_area
 from ..model.riddle import Target
 from .world import State, World
@@ -247,7 +247,10 @@ class WayCheck:
             boxes = [part[2] for part in body]
             mover = self._body(i, state[i])
             # axis-aligned rectangles sweep exactly their stretched boxes
-            rectangles = all(len(part[0]) == 4 and not _oblique_normals(part[0]) for part in body)
+            rectangles = all(
+                len(part[0]) == 4 and not outward_normals(part[0], oblique_only=True)
+                for part in body
+            )
             hit = []
             for axis, sign in itertools.product(axes, (1.0, -1.0)):
                 need = sign * _leave_distance(corridor, boxes, axis, sign, self.eps)
@@ -344,7 +347,7 @@ def _sweep(
         for pts in parts:
             start = [(x + ox, y + oy) for x, y in pts] if ox or oy else pts
             hull = _swept(start, vx, vy)
-            normals = _oblique_normals(hull)
+            normals = outward_normals(hull, oblique_only=True)
             out.append((hull, normals, _extents(hull, normals), _bbox(hull)))
         ox, oy = ox + vx, oy + vy
     return out, _union_box([part[3] for part in out])
@@ -354,7 +357,7 @@ def _convex_parts_of(shape) -> tuple[list, tuple]:
     parts = []
     for part in shape.parts:
         pts = [(float(x), float(y)) for x, y in part]
-        parts.append([pts, _oblique_normals(pts), _bbox(pts)])
+        parts.append([pts, outward_normals(pts, oblique_only=True), _bbox(pts)])
     return parts, shape.bounds
 
 
@@ -402,23 +405,6 @@ def _swept(poly: list[tuple[float, float]], vx: float, vy: float) -> list[tuple[
     return out
 
 
-def _oblique_normals(poly: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    """The polygon's edge normals that are not along an axis.
-
-    :func:`_meets` tests the parts' bounding boxes first, which is the separating
-    axes test on x and y: those axes need not be tried again.
-    """
-    out = []
-    n = len(poly)
-    for k in range(n):
-        (x0, y0), (x1, y1) = poly[k], poly[(k + 1) % n]
-        if x0 == x1 or y0 == y1:
-            continue
-        length = math.hypot(x1 - x0, y1 - y0)
-        out.append(((y1 - y0) / length, (x0 - x1) / length))
-    return out
-
-
 def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -> bool:
     """Whether any corridor part and any body part overlap deeper than ``eps``."""
     parts_a, (ax0, ay0, ax1, ay1) = corridor
@@ -431,7 +417,7 @@ def _meets(corridor: tuple[list, tuple], body: tuple[list, tuple], eps: float) -
             if ax1 - bx0 <= eps or bx1 - ax0 <= eps or ay1 - by0 <= eps or by1 - ay0 <= eps:
                 continue
             if part[1] is None:
-                part[1] = _oblique_normals(part[0])
+                part[1] = outward_normals(part[0], oblique_only=True)
             if _sat_overlap(pa, na, ea, part[0], part[1], eps):
                 return True
     return False
@@ -475,20 +461,21 @@ def _sat_overlap(pa: list, na: list, ea: list, pb: list, nb: list, eps: float) -
 
     B's axes go first when there are fewer of them: any separating axis ends the test.
     """
-    if len(nb) < len(na):
-        for nx, ny in nb:
-            a = [nx * x + ny * y for x, y in pa]
-            b = [nx * x + ny * y for x, y in pb]
-            if min(max(a), max(b)) - max(min(a), min(b)) <= eps:
-                return False
-        nb = []
+    b_first = len(nb) < len(na)
+    if b_first and _apart_on(nb, pa, pb, eps):
+        return False
     for (nx, ny), (a_lo, a_hi) in zip(na, ea, strict=True):
         b = [nx * x + ny * y for x, y in pb]
         if min(a_hi, max(b)) - max(a_lo, min(b)) <= eps:
             return False
-    for nx, ny in nb:
+    return b_first or not _apart_on(nb, pa, pb, eps)
+
+
+def _apart_on(axes: list, pa: list, pb: list, eps: float) -> bool:
+    """Whether the projections of A and B overlap by at most ``eps`` on one of ``axes``."""
+    for nx, ny in axes:
         a = [nx * x + ny * y for x, y in pa]
         b = [nx * x + ny * y for x, y in pb]
         if min(max(a), max(b)) - max(min(a), min(b)) <= eps:
-            return False
-    return True
+            return True
+    return False

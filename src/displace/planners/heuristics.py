@@ -130,8 +130,8 @@ class _BlockersHeuristic:
     it expands (:meth:`expand`), and a child that differs
     from it in one obstacle only re-checks that obstacle against the ways.  That
     child pays :data:`IDLE_MOVE` when the obstacle is in no way and in the way of
-    no blocker's slide out: moves that may help are tried first (the thesis's
-    fList prunes what is not in the way; here it is only put back).
+    no blocker's slide out (:meth:`~displace.motion.generate.MoveGenerator.in_the_way`),
+    so that the moves that may help are tried first.
     """
 
     def __init__(self, gen: MoveGenerator) -> None:
@@ -180,7 +180,7 @@ class _BlockersHeuristic:
             if self.way.blocks(state, i, k, n):
                 new += self._cost_to_clear(state, i, k, n)
             best = min(best, new)
-        return part.fixed + max(best, part.floor)
+        return part.with_best(best)
 
     def _moved_obstacle(self, state: State) -> int | None:
         """The one untargeted piece in which ``state`` differs from the expanded state, if so."""
@@ -247,7 +247,11 @@ class _Estimate(NamedTuple):
     def value(self) -> float:
         if not self.ways:
             return self.fixed
-        return self.fixed + max(min(cost for _, cost, _ in self.ways), self.floor)
+        return self.with_best(min(cost for _, cost, _ in self.ways))
+
+    def with_best(self, moves: float) -> float:
+        """The estimate when the cheapest way costs ``moves``."""
+        return self.fixed + max(moves, self.floor)
 
 
 def _slides_on_axes(piece: Piece) -> bool:
