@@ -18,14 +18,14 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
-from displace.geometry.batch import AXIS_DIRECTIONS, Scene
 from displace.geometry.contact import free_angle, free_travel
 from displace.geometry.decompose import outside_parts
-from displace.geometry.packed import TurnedDepth
+from displace.geometry.scene import AXIS_DIRECTIONS, Scene
 from displace.geometry.shape import Shape
 from displace.geometry.tolerance import Tolerance
-from displace.model.io import load_riddle
+from displace.geometry.turns import TurnedDepth
 from displace.motion.world import World
+from displace.riddle.io import load
 
 BOX = [(0.0, 0.0), (15.0, 0.0), (15.0, 10.0), (0.0, 10.0)]
 
@@ -71,7 +71,7 @@ def synthetic(n: int, seed: int = 1) -> list[list[tuple[float, float]]]:
 
 def riddle_rows(name: str) -> list[tuple[str, float]]:
     """Full batch on a bundled riddle's start state, as the move generator runs it."""
-    riddle = load_riddle(name)
+    riddle = load(name)
     world = World(riddle)
     state = riddle.start_state()
     movers = [i for i, p in enumerate(riddle.pieces) if p.moves]
@@ -133,7 +133,7 @@ def main() -> None:
                  median_us(lambda: Scene(scene.bodies, scene.static, Tolerance(scene.eps)))))
     rows.append(("Shape(parts)", median_us(lambda: Shape(body.parts))))
     rows.append(("Shape.transformed, rotation",
-                 median_us(lambda: body.transformed(0.3, (1.0, 2.0), (0.5, 0.5)))))
+                 median_us(lambda: body.transformed(17.0, (1.0, 2.0), (0.5, 0.5)))))
     rows.append(("Shape.transformed, translation",
                  median_us(lambda: body.transformed(0.0, (1.0, 2.0), (0.5, 0.5)))))
     # the "clear" turn scan of thesis/rotation's start: O's bar turned 5..360 degrees both
@@ -146,7 +146,7 @@ def main() -> None:
     turned = TurnedDepth(bar, corridor, (7.5, 5.0))
     rows.append(("TurnedDepth.depth, 144 angles", median_us(lambda: turned.depth(turns))))
     rows.append(("World(thesis/obstacles-12)",
-                 median_us(lambda: World(load_riddle("thesis/obstacles-12")), repeat=5)))
+                 median_us(lambda: World(load("thesis/obstacles-12")), repeat=5)))
     width = max(len(name) for name, _ in rows)
     print(f"{'query'.ljust(width)}  median us")
     for name, us in rows:

@@ -1,8 +1,8 @@
-"""Write the thesis's showcase riddles (``displace.model.builders``) as bundled riddle files.
+"""Write the thesis's showcase riddles (``scripts/showcase_riddles.py``) as bundled riddle files.
 
 ``intro/rings``, ``intro/boxes`` and ``intro/half-discs`` follow the three riddles of
 the thesis's Figure 1.1, ``discussion/spiral`` its Figure 6.1.  Each becomes
-``src/displace/model/riddles/GROUP/NAME.json`` in ``displace-riddle/1``; the files
+``src/displace/riddle/bundled/GROUP/NAME.json`` in ``displace-riddle/1``; the files
 are checked by reading them back (every problem is reported) before they are written.
 
 Usage::
@@ -19,11 +19,12 @@ import argparse
 import json
 from pathlib import Path
 
-from displace.model.builders import DEFAULT_SEGMENTS, showcase_riddles
-from displace.model.io import dumps_riddle, loads_riddle
+from showcase_riddles import DEFAULT_SEGMENTS, showcase_riddles
+
+from displace.riddle.io import dumps, loads
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "src" / "displace" / "model" / "riddles"
+OUT = ROOT / "src" / "displace" / "riddle" / "bundled"
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -32,7 +33,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--out", type=Path, default=OUT, help="the riddle library folder")
     args = ap.parse_args(argv)
     for name, doc in showcase_riddles(args.segments).items():
-        text = dumps_riddle(loads_riddle(json.dumps(doc)))  # raises listing every error
+        text = dumps(loads(json.dumps(doc)))  # raises listing every error
         path = args.out / f"{name}.json"
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text, encoding="utf-8")

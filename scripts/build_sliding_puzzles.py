@@ -1,4 +1,4 @@
-"""Write the bundled sliding-block puzzles ``src/displace/model/riddles/puzzles/*.json``.
+"""Write the bundled sliding-block puzzles ``src/displace/riddle/bundled/puzzles/*.json``.
 
 Each puzzle is drawn as a text grid (top row first, one character per unit cell):
 a letter is a piece (all its cells form one rectangle), ``.`` is empty, ``x`` is a
@@ -23,10 +23,10 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from displace.model.io import dumps_riddle, loads_riddle
+from displace.riddle.io import dumps, loads
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "src" / "displace" / "model" / "riddles" / "puzzles"
+OUT = ROOT / "src" / "displace" / "riddle" / "bundled" / "puzzles"
 
 
 @dataclass
@@ -108,7 +108,7 @@ def build(p: Puzzle) -> str:
         "rotation_step": 90,
         "tolerance": 1e-6,
     }
-    return dumps_riddle(loads_riddle(json.dumps(doc)))
+    return dumps(loads(json.dumps(doc)))
 
 
 def _fogleman(board: str) -> list[str]:

@@ -1,7 +1,7 @@
 """Convert the thesis's test riddles (``shared/thesis/riddles.json``) into bundled riddle files.
 
 The transcription holds the thesis's chapter-5 riddles in thesis units.  Each
-becomes ``src/displace/model/riddles/thesis/NAME.json`` in ``displace-riddle/1``:
+becomes ``src/displace/riddle/bundled/thesis/NAME.json`` in ``displace-riddle/1``:
 the main piece may slide in any direction and rotate (``["xy", "rotate"]``), the
 obstacles keep the moves the thesis lists, the rotation step is the thesis's 1°.
 
@@ -15,10 +15,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from displace.model.io import dumps_riddle, loads_riddle
+from displace.riddle.io import dumps, loads
 
 ROOT = Path(__file__).resolve().parents[1]
-OUT = ROOT / "src" / "displace" / "model" / "riddles" / "thesis"
+OUT = ROOT / "src" / "displace" / "riddle" / "bundled" / "thesis"
 
 SUMMARY = {
     "rotation": "One 1x6 obstacle stands between the main piece and its target; it may only "
@@ -85,7 +85,7 @@ def convert(entry: dict, medians: dict) -> str:
         "rotation_step": entry.get("rotation_step_deg", 1),
         "tolerance": 1e-6,
     }
-    return dumps_riddle(loads_riddle(json.dumps(doc)))
+    return dumps(loads(json.dumps(doc)))
 
 
 def main(argv: list[str]) -> int:

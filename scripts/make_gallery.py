@@ -16,12 +16,12 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from displace.api import solve
-from displace.model.io import load_riddle
+from displace import solve
 from displace.render.animate import write_animation
-from displace.render.diagrams import cells_scene, cobstacle_scene, record_search, search_scene
+from displace.render.diagrams import cells_drawing, cobstacle_drawing, record_search, search_drawing
 from displace.render.output import write_picture
-from displace.render.picture import solution_scene
+from displace.render.picture import solution_drawing
+from displace.riddle.io import load
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -39,7 +39,7 @@ def main() -> None:
     args = ap.parse_args()
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
-    riddle = load_riddle("thesis/obstacles-8")
+    riddle = load("thesis/obstacles-8")
     holder: dict = {}
 
     def solve8() -> str:
@@ -55,30 +55,30 @@ def main() -> None:
 
     def picture() -> str:
         path = out / "obstacles-8-solution.png"
-        write_picture(solution_scene(riddle, holder["sol"]), path, width=args.width)
+        write_picture(solution_drawing(riddle, holder["sol"]), path, width=args.width)
         return str(path.relative_to(ROOT))
 
     def cells() -> str:
         path = out / "obstacles-8-cells.png"
-        scene = cells_scene(riddle, piece="M")
-        write_picture(scene, path, width=args.width)
-        return f"{path.relative_to(ROOT)} ({scene.caption})"
+        drawing = cells_drawing(riddle, piece="M")
+        write_picture(drawing, path, width=args.width)
+        return f"{path.relative_to(ROOT)} ({drawing.caption})"
 
     def cobstacle() -> str:
         path = out / "obstacles-8-cobstacle-M.png"
-        write_picture(cobstacle_scene(riddle, piece="M"), path, width=args.width)
+        write_picture(cobstacle_drawing(riddle, piece="M"), path, width=args.width)
         return str(path.relative_to(ROOT))
 
     def search() -> str:
-        r2 = load_riddle("thesis/obstacles-2")
+        r2 = load("thesis/obstacles-2")
         sol, seen = record_search(r2, "plist")
         path = out / "obstacles-2-search-plist.png"
-        write_picture(search_scene(r2, seen, sol, colour_by="order"), path, width=args.width)
+        write_picture(search_drawing(r2, seen, sol, colour_by="order"), path, width=args.width)
         return f"{path.relative_to(ROOT)} ({len(seen)} expansions, {sol.status})"
 
     def showcase(name: str) -> Callable[[], str]:
         def job() -> str:
-            r = load_riddle(name)
+            r = load(name)
             sol = solve(r, planner="auto")
             path = out / f"{name.replace('/', '-')}-solution.gif"
             n = write_animation(

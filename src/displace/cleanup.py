@@ -8,9 +8,9 @@ accepts the whole new sequence.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
+>>> from displace.riddle.io import load
 >>> from displace.motion.moves import Move
->>> r = load_riddle("thesis/translation")
+>>> r = load("thesis/translation")
 >>> moves = [Move.parse(t) for t in ("O -y 1", "O -y 1", "M +y 2", "M -y 1", "M +y 1", "M +x 10")]
 >>> [str(m) for m in clean_moves(r, moves)]
 ['O -y 2', 'M +y 2', 'M +x 10']
@@ -22,9 +22,9 @@ import math
 import time
 from collections.abc import Sequence
 
-from .model.riddle import Riddle
 from .motion.moves import Move, Rotate, Translate
-from .verify import verify_moves
+from .riddle.riddle import Riddle
+from .verifier import verify_moves
 
 __all__ = ["clean_moves", "merge_moves"]
 

@@ -76,9 +76,9 @@ def test_machine_info():
 def test_ompl_adapter_on_translation():
     pytest.importorskip("ompl")
     from displace.bench import ompl_peer
-    from displace.model.io import load_riddle
+    from displace.riddle.io import load
 
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     run = ompl_peer.plan(riddle, planner="RRTConnect", seed=1, seconds=5)
     assert run.validity_checks > 0
     assert ompl_peer.step_length(riddle) <= ompl_peer.MAX_STEP
@@ -87,10 +87,10 @@ def test_ompl_adapter_on_translation():
 def test_ompl_validity_rejects_overlap():
     pytest.importorskip("ompl")
     from displace.bench.ompl_peer import _Problem
-    from displace.model.io import load_riddle
-    from displace.model.pose import Pose
+    from displace.riddle.io import load
+    from displace.riddle.pose import Pose
 
-    riddle = load_riddle("thesis/obstacles-2")
+    riddle = load("thesis/obstacles-2")
     prob = _Problem(riddle)
     start = list(riddle.start_state())
     assert prob.valid_poses(start)

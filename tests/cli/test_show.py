@@ -8,10 +8,10 @@ import pytest
 from typer.testing import CliRunner
 
 from displace.cli import app
-from displace.model.io import load_riddle
+from displace.render.drawing import riddle_drawing
 from displace.render.palette import PALETTES, hex_to_rgb
 from displace.render.png import world_to_pixel
-from displace.render.scene import riddle_scene
+from displace.riddle.io import load
 
 PIL = pytest.importorskip("PIL.Image")
 runner = CliRunner()
@@ -30,8 +30,8 @@ def test_png_of_obstacles_8_has_the_thesis_colours(tmp_path):
     result = runner.invoke(app, ["show", "thesis/obstacles-8", "-o", str(out), "--width", "600"])
     assert result.exit_code == 0, result.output
     img = PIL.open(out).convert("RGB")
-    riddle = load_riddle("thesis/obstacles-8")
-    to_px, height = world_to_pixel(riddle_scene(riddle), 600)
+    riddle = load("thesis/obstacles-8")
+    to_px, height = world_to_pixel(riddle_drawing(riddle), 600)
     assert img.size == (600, height)
     pal = PALETTES["thesis"]
 
@@ -75,4 +75,12 @@ def test_svg_has_one_polygon_per_piece_with_its_colour(tmp_path):
 
 def test_bad_output_suffix(tmp_path):
     result = runner.invoke(app, ["show", "thesis/rotation", "-o", str(tmp_path / "x.bmp")])
-    assert result.exit_code == 2 and "png or .svg" in result.output
+    assert result.exit_code == 2 and ".png, .svg, .pdf" in result.output
+
+
+def test_a_riddle_as_pdf_goes_through_the_one_output_dispatch(tmp_path):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "x.pdf"
+    result = runner.invoke(app, ["show", "thesis/obstacles-2", "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    assert out.read_bytes().startswith(b"%PDF")

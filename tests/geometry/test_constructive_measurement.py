@@ -85,7 +85,7 @@ def test_grid_in_polygon_agrees_with_point_in_polygon() -> None:
 
 
 def test_edge_normals_of_stacked_packs_match_each_pack() -> None:
-    from displace.geometry.packed import edge_normals, pack
+    from displace.geometry.separating_axes import edge_normals, pack
 
     verts, _ = pack([convex_hull(RNG.normal(size=(6, 2))) for _ in range(4)], k=7)
     stacked = np.stack([verts, verts[::-1] + 1.0, verts * 2.0])  # (3, 4, 7, 2)

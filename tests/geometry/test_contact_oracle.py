@@ -76,11 +76,11 @@ def check_turn(a: np.ndarray, b: np.ndarray, c: np.ndarray, sense: int, theta: f
     fixed = shapely.Polygon(b)
     reach = theta if np.isfinite(theta) else 2 * np.pi
     radius = np.hypot(*(a - c).T).max()
-    before = overlap_areas([transformed(a, sense * s, c) for s in np.linspace(0, reach, GRID)], fixed)
+    before = overlap_areas([transformed(a, np.degrees(sense * s), c) for s in np.linspace(0, reach, GRID)], fixed)
     assert before.max() <= allowed_area(a, b), (theta, before.max())
     if np.isfinite(theta):
         steps = np.array([1e-5, 1e-4, 1e-3]) / max(radius, 1e-3)
-        after = overlap_areas([transformed(a, sense * (theta + s), c) for s in steps], fixed)
+        after = overlap_areas([transformed(a, np.degrees(sense * (theta + s)), c) for s in steps], fixed)
         assert after.max() > 0.0, theta
 
 

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from displace.geometry.decompose import convex_parts, outside_parts
-from displace.geometry.polygon import area, is_convex, self_intersections
+from displace.geometry.polygon import area, first_self_intersection, is_convex
 
 
 @st.composite
@@ -37,7 +37,7 @@ def check_partition(region: shapely.Geometry, parts: list[np.ndarray]) -> None:
 @settings(derandomize=True, max_examples=300, deadline=None)
 @given(star_polygons())
 def test_convex_parts_partition_star_polygons(polygon: np.ndarray) -> None:
-    assert self_intersections(polygon) == []
+    assert first_self_intersection(polygon) is None
     parts = convex_parts(polygon)
     check_partition(shapely.Polygon(polygon), parts)
     assert len(parts) <= len(polygon) - 2

@@ -9,7 +9,7 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from displace.geometry.packed import TurnedDepth
+from displace.geometry.turns import TurnedDepth
 
 
 def _convex(cx: float, cy: float, r: float, n: int, phase: float) -> list[tuple[float, float]]:

@@ -4,13 +4,13 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from displace.model.io import load_riddle
-from displace.motion.generate import MoveGenerator
-from displace.motion.model import MoveModel
+from displace.motion.move_model import MoveModel
+from displace.motion.successors import MoveGenerator
+from displace.riddle.io import load
 
 
 def test_only_pieces_in_the_way_move_on_boxes():
-    riddle = load_riddle("intro/boxes")
+    riddle = load("intro/boxes")
     every = MoveModel(frozenset({"contact", "target"}), frozenset(), True)
     pruned = replace(every, in_the_way_only=True)
     start = riddle.start_state()
@@ -25,7 +25,7 @@ def test_only_pieces_in_the_way_move_on_boxes():
 
 
 def test_pruned_moves_are_a_subset_with_the_same_results():
-    riddle = load_riddle("thesis/obstacles-6")
+    riddle = load("thesis/obstacles-6")
     every = MoveModel(frozenset({"contact", "target"}), frozenset({"target"}), True)
     start = riddle.start_state()
     all_moves = {(str(m), s) for m, s in MoveGenerator(riddle, every).successors(start)}

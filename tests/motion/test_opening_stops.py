@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import math
 
-from displace.model.io import load_riddle
-from displace.motion.generate import MoveGenerator
-from displace.motion.model import MoveModel
+from displace.motion.corridors import Corridors
+from displace.motion.move_model import MoveModel
 from displace.motion.moves import Move
-from displace.motion.way import WayCheck
+from displace.motion.successors import MoveGenerator
 from displace.motion.world import World
-from displace.planners.legs import LegMap
+from displace.planners.link_distance import LinkDistanceMap
+from displace.riddle.io import load
 
 
 def _generator(riddle, stops: str, rotations: str = "") -> MoveGenerator:
@@ -29,7 +29,7 @@ def _after(riddle, texts):
 
 
 def test_turn_stops_lie_where_the_bar_can_turn_all_the_way_round():
-    riddle = load_riddle("discussion/spiral")
+    riddle = load("discussion/spiral")
     gen = _generator(riddle, "turn")
     state = riddle.start_state()
     stops = [m for m, _ in gen.successors(state)]
@@ -43,7 +43,7 @@ def test_turn_stops_lie_where_the_bar_can_turn_all_the_way_round():
 
 
 def test_recess_stops_bring_the_turned_half_disc_level_with_the_pocket():
-    riddle = load_riddle("intro/half-discs")
+    riddle = load("intro/half-discs")
     gen = _generator(riddle, "recess")
     state = _after(riddle, ["H1 rot -90"])
     down = sorted(-m.dy for m, _ in gen.successors(state) if m.piece == "H1" and m.dy < 0)
@@ -56,7 +56,7 @@ def test_recess_stops_bring_the_turned_half_disc_level_with_the_pocket():
 
 
 def test_no_recess_stops_without_recesses():
-    riddle = load_riddle("thesis/obstacles-4")
+    riddle = load("thesis/obstacles-4")
     plain = {str(m) for m, _ in _generator(riddle, "contact").successors(riddle.start_state())}
     more = {
         str(m) for m, _ in _generator(riddle, "contact recess").successors(riddle.start_state())
@@ -65,9 +65,9 @@ def test_no_recess_stops_without_recesses():
 
 
 def test_l_shaped_ways_and_slides_out_of_the_way():
-    riddle = load_riddle("intro/half-discs")
+    riddle = load("intro/half-discs")
     world = World(riddle)
-    way = WayCheck(world, {0: riddle.targets[0]})
+    way = Corridors(world, {0: riddle.targets[0]})
     start = riddle.start_state()
     ((n, legs, pieces, walls),) = way.ways(start, 0)  # M's target is straight below: one way
     assert (n, legs, pieces, walls) == (0, 1, {1, 2}, 0)
@@ -75,29 +75,29 @@ def test_l_shaped_ways_and_slides_out_of_the_way():
     assert not way.slides_out(start, 0, 1)
     assert way.slides_out(_after(riddle, ["H1 rot -90", "H1 -y 3.6"]), 0, 1)
     # a piece that slides along x and y, to a target off both axes: two L-shaped ways
-    box = load_riddle("intro/boxes")
-    ways = WayCheck(World(box), {0: box.targets[0]}).ways(box.start_state(), 0)
+    box = load("intro/boxes")
+    ways = Corridors(World(box), {0: box.targets[0]}).ways(box.start_state(), 0)
     assert [(n, legs) for n, legs, _, _ in ways] == [(1, 2), (2, 2)]
     # a piece that moves freely takes the straight way only
-    free = load_riddle("thesis/obstacles-2")
-    ways = WayCheck(World(free), {0: free.targets[0]}).ways(free.start_state(), 0)
+    free = load("thesis/obstacles-2")
+    ways = Corridors(World(free), {0: free.targets[0]}).ways(free.start_state(), 0)
     assert [(n, legs) for n, legs, _, _ in ways] == [(0, 1)]
 
 
 def test_leg_map_counts_the_runs_of_a_winding_corridor():
-    riddle = load_riddle("discussion/spiral")
-    legs = LegMap(riddle, riddle.targets[0].anchor)
+    riddle = load("discussion/spiral")
+    legs = LinkDistanceMap(riddle, riddle.targets[0].anchor)
     assert legs(*riddle.pieces[0].anchor) == 9
-    box = load_riddle("thesis/obstacles-8")
-    open_box = LegMap(box, box.targets[0].anchor)
+    box = load("thesis/obstacles-8")
+    open_box = LinkDistanceMap(box, box.targets[0].anchor)
     assert open_box(*box.pieces[0].anchor) <= 2
 
 
 def test_clear_turn_scan_agrees_with_turning_one_angle_at_a_time():
-    from displace.model.pose import Pose
+    from displace.riddle.pose import Pose
 
-    riddle = load_riddle("thesis/rotation")
-    way = WayCheck(World(riddle), {0: riddle.targets[0]})
+    riddle = load("thesis/rotation")
+    way = Corridors(World(riddle), {0: riddle.targets[0]})
     start = riddle.start_state()
     state = (Pose(2.5, 9.0, 0.0), start[1])  # M above the bar: turned flat, the bar clears its way
     turns = [5.0 * k for k in range(-36, 37) if k]
@@ -106,22 +106,3 @@ def test_clear_turn_scan_agrees_with_turning_one_angle_at_a_time():
     one_by_one = [way.blocks((state[0], Pose(o.x, o.y, o.angle + a)), 0, 1) for a in turns]
     assert scanned.tolist() == one_by_one
     assert any(one_by_one) and not all(one_by_one)  # the bar blocks, and some turns clear it
-
-
-def test_swept_polygon_is_the_hull_of_the_polygon_and_its_translate():
-    import numpy as np
-    import shapely
-
-    from displace.geometry.constructive import convex_hull
-    from displace.motion.way import _swept
-
-    rng = np.random.default_rng(11)
-    for _ in range(300):
-        poly = [tuple(map(float, q)) for q in convex_hull(rng.normal(size=(7, 2)))]
-        vx, vy = (float(v) for v in rng.normal(scale=3, size=2))
-        if rng.random() < 0.2:  # along an axis, as most slides are
-            vx, vy = (vx, 0.0) if rng.random() < 0.5 else (0.0, vy)
-        swept = shapely.Polygon(_swept(poly, vx, vy))
-        want = shapely.MultiPoint(poly + [(x + vx, y + vy) for x, y in poly]).convex_hull
-        assert swept.is_valid and abs(swept.area - want.area) < 1e-9 * max(1.0, want.area)
-        assert swept.symmetric_difference(want).area < 1e-9 * max(1.0, want.area)

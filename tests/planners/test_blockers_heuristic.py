@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import pytest
 
-from displace.model.io import load_riddle
-from displace.motion.generate import MoveGenerator
-from displace.motion.model import MoveModel
+from displace.motion.move_model import MoveModel
+from displace.motion.successors import MoveGenerator
 from displace.planners.heuristics import HEURISTICS, IDLE_MOVE
+from displace.riddle.io import load
 
 RIDDLES = [
     "thesis/obstacles-6",
@@ -39,7 +39,7 @@ def _walk(gen: MoveGenerator, depth: int):
 
 @pytest.mark.parametrize("name", RIDDLES)
 def test_incremental_estimate_equals_a_fresh_one(name):
-    gen = MoveGenerator(load_riddle(name), MoveModel.rich())
+    gen = MoveGenerator(load(name), MoveModel.rich())
     incremental = HEURISTICS["blockers"](gen)
     fresh = HEURISTICS["blockers"](gen)  # never told of a parent: computes from scratch
     checked = moved_obstacle = idle = 0
@@ -59,7 +59,7 @@ def test_incremental_estimate_equals_a_fresh_one(name):
 
 def test_idle_moves_on_boxes():
     """On the boxes riddle, the pieces in M's way and around them matter, the far ones do not."""
-    gen = MoveGenerator(load_riddle("intro/boxes"), MoveModel.rich())
+    gen = MoveGenerator(load("intro/boxes"), MoveModel.rich())
     h = HEURISTICS["blockers"](gen)
     start = gen.riddle.start_state()
     h.expand(start)

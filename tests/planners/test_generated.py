@@ -6,11 +6,11 @@ from functools import cache
 
 import pytest
 
-from displace.api import solve
+from displace import solve
 from displace.generate.backward import backward_riddle
 from displace.geometry.polygon import is_convex
 from displace.search import Budget
-from displace.verify import verify_moves, verify_solution
+from displace.verifier import verify_moves, verify_solution
 
 SEEDS = range(200)
 

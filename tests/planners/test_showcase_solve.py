@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import pytest
 
-from displace.api import solve
-from displace.model.io import load_riddle
+from displace import solve
+from displace.riddle.io import load
 from displace.search import Budget
-from displace.verify import verify_solution
+from displace.verifier import verify_solution
 
 
 def _solved(name: str):
-    riddle = load_riddle(name)
+    riddle = load(name)
     sol = solve(riddle, budget=Budget(seconds=120))
     assert sol.status == "solved", sol.stats
     assert verify_solution(riddle, sol)

@@ -13,18 +13,18 @@ from collections import deque
 
 import pytest
 
-from displace.model.io import load_riddle, loads_riddle
-from displace.motion.blocks import (
+from displace.motion.keys import StateKey
+from displace.motion.sliding_blocks import (
     LATTICE_MODEL,
     SlidingBlockGenerator,
     qualifies,
     sliding_block_generator,
 )
-from displace.motion.generate import MoveGenerator
-from displace.motion.keys import StateKey
 from displace.motion.solution import Solution
+from displace.motion.successors import MoveGenerator
+from displace.riddle.io import load, loads
 from displace.search import bfs, dijkstra
-from displace.verify import verify_solution
+from displace.verifier import verify_solution
 
 PUZZLES = [
     "puzzles/klotski",
@@ -105,7 +105,7 @@ def _piece_moves(riddle) -> int:
 # ------------------------------------------------------------------ qualification
 @pytest.mark.parametrize("name", PUZZLES)
 def test_bundled_puzzles_qualify(name):
-    r = load_riddle(name)
+    r = load(name)
     assert qualifies(r) is None
     gen = sliding_block_generator(r)
     assert isinstance(gen, SlidingBlockGenerator) and isinstance(gen, MoveGenerator)
@@ -116,7 +116,7 @@ def test_bundled_puzzles_qualify(name):
 
 @pytest.mark.parametrize("name", ["thesis/obstacles-2", "thesis/translation", "thesis/rotation"])
 def test_rotating_or_odd_riddles_do_not_qualify(name):
-    r = load_riddle(name)
+    r = load(name)
     if qualifies(r) is None:  # a translation-only thesis riddle of rectangles may qualify
         assert sliding_block_generator(r) is not None
     else:
@@ -126,23 +126,23 @@ def test_rotating_or_odd_riddles_do_not_qualify(name):
 
 
 def test_l_shaped_piece_or_free_direction_does_not_qualify():
-    base = load_riddle("puzzles/pennant")
-    from displace.model.io import document_of
+    base = load("puzzles/pennant")
+    from displace.riddle.io import document_of
 
     doc = document_of(base)
     doc["pieces"][1]["moves"] = ["xy"]
     import json
 
-    assert sliding_block_generator(loads_riddle(json.dumps(doc))) is None
+    assert sliding_block_generator(loads(json.dumps(doc))) is None
     doc = document_of(base)
     doc["border"] = [[0, 0], [4, 0], [4, 5], [2, 5], [2, 6], [0, 6]]
-    assert "border" in qualifies(loads_riddle(json.dumps(doc)))
+    assert "border" in qualifies(loads(json.dumps(doc)))
 
 
 # ------------------------------------------------------- same moves as the generic one
 @pytest.mark.parametrize("name", PUZZLES)
 def test_same_successors_as_the_generic_lattice_generator(name):
-    r = load_riddle(name)
+    r = load(name)
     fast = sliding_block_generator(r)
     slow = MoveGenerator(r, LATTICE_MODEL)
     key = StateKey(r)
@@ -162,7 +162,7 @@ def test_same_successors_as_the_generic_lattice_generator(name):
 
 def test_interval_scan_and_bit_masks_agree():
     for name in PUZZLES:
-        r = load_riddle(name)
+        r = load(name)
         gen = sliding_block_generator(r)
         for state in _walk_states(r, gen, 20, 7):
             boxes = gen.boxes(state)
@@ -174,7 +174,7 @@ def test_interval_scan_and_bit_masks_agree():
 
 
 def test_off_lattice_state_falls_back_to_the_generic_generator():
-    r = load_riddle("puzzles/pennant")
+    r = load("puzzles/pennant")
     gen = sliding_block_generator(r)
     state = list(r.start_state())
     i = r.index("S2")  # the 1×1 block next to the gap: nudge it half a cell right
@@ -190,7 +190,7 @@ def test_off_lattice_state_falls_back_to_the_generic_generator():
     ("name", "moves"), [("puzzles/rush-hour-51", 51), ("puzzles/rush-hour-walls-60", 60)]
 )
 def test_rush_hour_published_minimum(name, moves):
-    r = load_riddle(name)
+    r = load(name)
     res = _solve(r)
     assert res.solved and res.optimal
     assert len(res.moves) == moves
@@ -202,7 +202,7 @@ def test_rush_hour_published_minimum(name, moves):
 
 
 def test_pennant_minima_and_bfs_agrees_with_dijkstra():
-    r = load_riddle("puzzles/pennant")
+    r = load("puzzles/pennant")
     res = _solve(r)
     assert res.solved and res.optimal
     _verified(r, res)
@@ -215,7 +215,7 @@ def test_pennant_minima_and_bfs_agrees_with_dijkstra():
 @pytest.mark.slow
 def test_klotski_full_breadth_first_search():
     """Klotski: 90 straight moves (81 piece moves), 25,955 positions with equal blocks merged."""
-    r = load_riddle("puzzles/klotski")
+    r = load("puzzles/klotski")
     res = _solve(r)
     assert res.solved and res.optimal
     assert len(res.moves) == 90
@@ -230,11 +230,11 @@ def test_sliding_blocks_in_an_odd_box_take_the_tiers_but_bfs_sees_the_lattice_on
     from displace.planners.auto import Auto, is_sliding_block
     from displace.search import Budget
 
-    riddle = load_riddle("intro/boxes")  # rectangles, but the box has a chimney
+    riddle = load("intro/boxes")  # rectangles, but the box has a chimney
     assert is_sliding_block(riddle)
     planner = Auto(riddle)
     assert planner.default_search == "wastar"
     assert planner.solve().status == "solved"
     bfs = planner.solve(search="bfs", budget=Budget(nodes=50))
-    assert bfs.status == "gave_up" and bfs.stats["tiers"] == 1
+    assert bfs.status == "gave_up" and bfs.stats.tiers == 1
     assert "every lattice point" in bfs.model

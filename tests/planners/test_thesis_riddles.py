@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from displace.api import solve
-from displace.model.io import load_riddle
+from displace import solve
+from displace.riddle.io import load
 from displace.search import Budget
-from displace.verify import verify_solution
+from displace.verifier import verify_solution
 
 TABLES = [
     "thesis/rotation",
@@ -39,29 +39,29 @@ CASES = (
 
 @pytest.mark.parametrize(("planner", "name"), CASES)
 def test_planner_solves_thesis_riddle(planner, name):
-    riddle = load_riddle(name)
+    riddle = load(name)
     sol = solve(riddle, planner=planner, budget=Budget(seconds=120))
     assert sol.status == "solved", sol.stats
-    assert sol.stats["verified"] is True
+    assert sol.stats.verified is True
     assert verify_solution(riddle, sol)
-    assert sol.stats["planner"] == planner
-    assert sol.stats["expanded"] >= 1
+    assert sol.stats.planner == planner
+    assert sol.stats.expanded >= 1
 
 
 @pytest.mark.parametrize("search", ["bfs", "dijkstra", "astar", "wastar", "greedy", "rta", "lrta"])
 def test_every_search_runs_with_fcell(search):
     """The search is exchangeable: every algorithm drives the same planner."""
-    riddle = load_riddle("thesis/obstacles-2")
+    riddle = load("thesis/obstacles-2")
     sol = solve(riddle, planner="fcell", search=search, budget=Budget(seconds=60))
     assert sol.status == "solved", (search, sol.stats)
-    assert sol.stats["search"] == search
+    assert sol.stats.search == search
 
 
 def test_thesis_heuristic_is_the_thesis_start_distance():
-    from displace.motion.generate import MoveGenerator
+    from displace.motion.successors import MoveGenerator
     from displace.planners.heuristics import HEURISTICS
 
-    gen = MoveGenerator(load_riddle("thesis/obstacles-8"))
+    gen = MoveGenerator(load("thesis/obstacles-8"))
     assert HEURISTICS["thesis"](gen)(gen.riddle.start_state()) == pytest.approx(10.198, abs=1e-3)
 
 
@@ -69,6 +69,6 @@ def test_thesis_heuristic_is_the_thesis_start_distance():
 def test_every_heuristic_solves_with_auto(heuristic):
     # zero makes weighted A* a uniform-cost search: fine on a small riddle only
     name = "thesis/translation" if heuristic == "zero" else "thesis/obstacles-4"
-    sol = solve(load_riddle(name), heuristic=heuristic, budget=Budget(seconds=60))
+    sol = solve(load(name), heuristic=heuristic, budget=Budget(seconds=60))
     assert sol.status == "solved"
-    assert sol.stats["heuristic"] == heuristic
+    assert sol.stats.heuristic == heuristic

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import json
 
-from displace.api import solve
-from displace.model.io import loads_riddle, read_problems
+from displace import solve
+from displace.riddle.io import loads, read_problems
 from displace.search import Budget
 
 
@@ -35,7 +35,7 @@ def test_main_piece_wider_than_every_gap():
     # a wall across the box at x = 5..5.5 with a gap 1 high; the main piece is 1.5 x 1.5
     walls = [((5, 0), (5.5, 0), (5.5, 2.5), (5, 2.5)), ((5, 3.5), (5.5, 3.5), (5.5, 6), (5, 6))]
     main = ((1, 1), (2.5, 1), (2.5, 2.5), (1, 2.5))
-    sol = solve(loads_riddle(_riddle(walls, main, (8, 3))), budget=Budget(seconds=120))
+    sol = solve(loads(_riddle(walls, main, (8, 3))), budget=Budget(seconds=120))
     assert sol.status == "unsolvable", sol.stats
     assert sol.moves == () and "slides stop at" in sol.model
 
@@ -45,7 +45,7 @@ def test_rotation_does_not_help_a_square_through_a_narrow_gap():
     main = ((1, 1), (2.5, 1), (2.5, 2.5), (1, 2.5))
     doc = json.loads(_riddle(walls, main, (8, 3), moves=("xy", "rotate")))
     doc["rotation_step"] = 45
-    sol = solve(loads_riddle(json.dumps(doc)), budget=Budget(seconds=120))
+    sol = solve(loads(json.dumps(doc)), budget=Budget(seconds=120))
     assert sol.status == "unsolvable", sol.stats
     assert "45° steps" in sol.model
 
@@ -72,16 +72,16 @@ def test_boxed_in_main_piece():
     ]
     main = ((1, 1), (3, 1), (3, 3), (1, 3))
     sol = solve(
-        loads_riddle(_riddle(walls, main, (8, 3), moves=("xy", "rotate"))),
+        loads(_riddle(walls, main, (8, 3), moves=("xy", "rotate"))),
         budget=Budget(seconds=60),
     )
     assert sol.status == "unsolvable", sol.stats
-    assert sol.stats["expanded"] >= 1
+    assert sol.stats.expanded >= 1
 
 
 def test_budget_gives_up_with_statistics():
-    from displace.model.io import load_riddle
+    from displace.riddle.io import load
 
-    sol = solve(load_riddle("thesis/counterheuristic"), planner="flist", budget=Budget(nodes=2))
+    sol = solve(load("thesis/counterheuristic"), planner="flist", budget=Budget(nodes=2))
     assert sol.status == "gave_up"
-    assert sol.stats["reason"] == "nodes" and sol.stats["expanded"] <= 3
+    assert sol.stats.reason == "nodes" and sol.stats.expanded <= 3

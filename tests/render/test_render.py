@@ -8,20 +8,20 @@ import pytest
 import shapely
 from shapely.geometry import Polygon
 
-from displace.model.io import load_riddle
-from displace.model.pose import Pose, place
-from displace.model.riddle import Piece, Riddle, Target
 from displace.motion.moves import Move
 from displace.motion.solution import Solution, replay_poses
 from displace.motion.world import World
 from displace.planners.fcell import CellKey
 from displace.render.animate import animation_frames, frame_plan, write_animation, write_gif
-from displace.render.diagrams import cells, cells_scene, cobstacle_scene, search_scene
+from displace.render.diagrams import cells, cells_drawing, cobstacle_drawing, search_drawing
+from displace.render.drawing import riddle_drawing
 from displace.render.palette import PALETTES, hex_to_rgb
-from displace.render.picture import solution_scene
-from displace.render.png import scene_image, world_to_pixel
-from displace.render.scene import riddle_scene
-from displace.render.svg import Picture, register_notebook_reprs, riddle_svg, scene_svg
+from displace.render.picture import solution_drawing
+from displace.render.png import drawing_image, world_to_pixel
+from displace.render.svg import Picture, drawing_svg, register_notebook_reprs, riddle_svg
+from displace.riddle.io import load
+from displace.riddle.pose import Pose, place
+from displace.riddle.riddle import Piece, Riddle, Target
 
 PIL = pytest.importorskip("PIL.Image")
 
@@ -51,7 +51,7 @@ def _pixel(img, to_px, x, y):
 
 
 def test_gif_frames_start_at_the_start_and_end_at_the_target(tmp_path):
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     out = tmp_path / "a.gif"
     fps, spm, hold = 10, 0.4, 0.5  # 4 frames per move
     n = write_animation(out, riddle, MOVES, width=200, fps=fps, seconds_per_move=spm, hold=hold)
@@ -60,7 +60,7 @@ def test_gif_frames_start_at_the_start_and_end_at_the_target(tmp_path):
     # timing: 1000/fps per frame; the first and last frames are held
     assert [d for _, d in frames[1:-1]] == [100] * (len(frames) - 2)
     assert frames[0][1] == frames[-1][1] == 500
-    to_px, _ = world_to_pixel(riddle_scene(riddle), 200)
+    to_px, _ = world_to_pixel(riddle_drawing(riddle), 200)
     main = _fill(PALETTES["thesis"].main)
     first, last = frames[0][0], frames[-1][0]
     assert _close(_pixel(first, to_px, 2.5, 4.5), main)  # M at its start
@@ -74,7 +74,7 @@ def test_gif_frames_start_at_the_start_and_end_at_the_target(tmp_path):
 
 
 def test_frame_count_and_frame_rate_follow_the_options():
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     images, durations = animation_frames(
         riddle, MOVES[:2], width=120, fps=5, seconds_per_move=0.6, hold=0
     )
@@ -104,7 +104,7 @@ def test_a_rotation_turns_about_the_anchor(tmp_path):
     write_animation(out, riddle, [Move.parse("M rot +90")], width=200, fps=2, seconds_per_move=1)
     frames = [f for f, _ in _frames(out)]
     assert len(frames) == 3
-    to_px, _ = world_to_pixel(riddle_scene(riddle), 200)
+    to_px, _ = world_to_pixel(riddle_drawing(riddle), 200)
     main = _fill(PALETTES["thesis"].main)
     # at 45°, the far corner (6, 6) is at (4, 4 + 2√2); just inside it: the piece
     # (turned about the centre (5, 5), that spot would be empty)
@@ -116,44 +116,44 @@ def test_a_rotation_turns_about_the_anchor(tmp_path):
 
 
 def test_the_colour_blind_palette_is_used(tmp_path):
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     images, _ = animation_frames(
         riddle, MOVES[:1], width=200, fps=2, seconds_per_move=0.5, palette="cb"
     )
-    to_px, _ = world_to_pixel(riddle_scene(riddle), 200)
+    to_px, _ = world_to_pixel(riddle_drawing(riddle), 200)
     assert _close(_pixel(images[0], to_px, 2.5, 4.5), _fill(PALETTES["cb"].main), 12)
     assert _close(_pixel(images[0], to_px, 7.5, 3.0), _fill(PALETTES["cb"].obstacle), 12)
 
 
 def test_riddle_svg_matches_its_golden_file(golden):
-    golden("obstacles-2.svg", riddle_svg(load_riddle("thesis/obstacles-2"), width=600))
+    golden("obstacles-2.svg", riddle_svg(load("thesis/obstacles-2"), width=600))
 
 
 def test_solution_picture_svg_matches_its_golden_file(golden):
-    riddle = load_riddle("thesis/translation")
-    golden("translation-solution.svg", scene_svg(solution_scene(riddle, MOVES), width=600))
+    riddle = load("thesis/translation")
+    golden("translation-solution.svg", drawing_svg(solution_drawing(riddle, MOVES), width=600))
 
 
 def test_solution_picture_has_trajectories_ghosts_and_move_numbers():
-    riddle = load_riddle("thesis/translation")
-    scene = solution_scene(riddle, MOVES)
-    ghosts = [i for i in scene.items if i.kind == "ghost"]
+    riddle = load("thesis/translation")
+    drawing = solution_drawing(riddle, MOVES)
+    ghosts = [i for i in drawing.items if i.kind == "ghost"]
     assert len(ghosts) == len(MOVES)
     states = replay_poses(riddle, MOVES)
     for g, m, s in zip(ghosts, MOVES, states[1:], strict=True):
         p = riddle.piece(m.piece)
         assert g.points == tuple(p.polygon_at(s[riddle.index(m.piece)]))
-    numbers = [i.text for i in scene.items if i.kind == "text"]
+    numbers = [i.text for i in drawing.items if i.kind == "text"]
     assert numbers == ["1", "2", "3"]
     # M's path: (2.5, 5) → (2.5, 7) → (12.5, 7)
     lines = [
-        i.points for i in scene.items if i.kind == "line" and i.stroke == PALETTES["thesis"].main
+        i.points for i in drawing.items if i.kind == "line" and i.stroke == PALETTES["thesis"].main
     ]
     assert ((2.5, 5.0), (2.5, 7.0)) in lines and ((2.5, 7.0), (12.5, 7.0)) in lines
 
 
 def test_cells_are_the_cells_of_fcells_key():
-    riddle = load_riddle("thesis/obstacles-2")
+    riddle = load("thesis/obstacles-2")
     faces, _, home = cells(riddle)
     assert len(faces) == 15  # 2 vertical and 4 horizontal lines: 3 × 5 cells
     total = sum(f.area for f in faces)
@@ -167,16 +167,16 @@ def test_cells_are_the_cells_of_fcells_key():
         c = f.representative_point()
         ids.append(key((Pose(c.x, c.y, 0.0), *start[1:]))[0])
     assert len(set(ids)) == len(faces)
-    scene = cells_scene(riddle)
-    assert [i.text for i in scene.items if i.kind == "text"] == [str(k) for k in range(1, 16)]
-    assert "M is in cell" in scene.caption
+    drawing = cells_drawing(riddle)
+    assert [i.text for i in drawing.items if i.kind == "text"] == [str(k) for k in range(1, 16)]
+    assert "M is in cell" in drawing.caption
 
 
 def test_cobstacle_is_where_the_anchor_collides():
-    riddle = load_riddle("thesis/obstacles-2")
-    scene = cobstacle_scene(riddle, piece="M")
+    riddle = load("thesis/obstacles-2")
+    drawing = cobstacle_drawing(riddle, piece="M")
     blue = PALETTES["thesis"].obstacle
-    regions = [Polygon(i.points) for i in scene.items if i.kind == "region" and i.stroke == blue]
+    regions = [Polygon(i.points) for i in drawing.items if i.kind == "region" and i.stroke == blue]
     assert len(regions) == 2  # one convex part each for O1 and O2
     m = riddle.piece("M")
     o1 = Polygon(riddle.piece("O1").polygon)
@@ -189,17 +189,17 @@ def test_cobstacle_is_where_the_anchor_collides():
     assert any(r.equals(Polygon([(6.5, 6), (8.5, 6), (8.5, 9), (6.5, 9)])) for r in regions)
     outside = Polygon(place(m.polygon, m.anchor, 0.0, Pose(6.3, 8.0, 0.0)))
     assert o1.intersection(outside).area == 0
-    assert any(i.dotted for i in scene.items)  # the ghost planes
+    assert any(i.dotted for i in drawing.items)  # the ghost planes
 
 
 def test_search_picture_has_one_dot_per_expansion_and_the_path():
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     start = riddle.start_state()
     expansions = [(start, 0.0, 0.5), ((Pose(6.5, 5.0), start[1]), 0.1, 0.8)]
     sol = Solution.from_moves(riddle, MOVES, status="solved")
     for by in ("order", "f"):
-        scene = search_scene(riddle, expansions, sol, colour_by=by)
-        dots = [i for i in scene.items if i.kind == "dot"]
+        drawing = search_drawing(riddle, expansions, sol, colour_by=by)
+        dots = [i for i in drawing.items if i.kind == "dot"]
         assert len(dots) == len(expansions) + len(MOVES) + 1
         assert dots[0].fill == "#440154" and dots[1].fill == "#fde725"
 
@@ -207,16 +207,16 @@ def test_search_picture_has_one_dot_per_expansion_and_the_path():
 def test_pdf_and_png_of_a_diagram(tmp_path):
     from displace.render.output import write_picture
 
-    scene = cells_scene(load_riddle("thesis/obstacles-2"))
-    write_picture(scene, tmp_path / "c.pdf", width=300)
+    drawing = cells_drawing(load("thesis/obstacles-2"))
+    write_picture(drawing, tmp_path / "c.pdf", width=300)
     assert (tmp_path / "c.pdf").read_bytes().startswith(b"%PDF")
-    img = scene_image(scene, width=300)
-    _, height = world_to_pixel(scene, 300)
+    img = drawing_image(drawing, width=300)
+    _, height = world_to_pixel(drawing, 300)
     assert img.size[1] > height  # the caption band
 
 
 def test_notebook_reprs():
-    riddle = load_riddle("thesis/obstacles-2")
+    riddle = load("thesis/obstacles-2")
     assert (
         Picture(riddle, Solution.from_moves(riddle, [Move.parse("M +x 4")], status="solved"))
         ._repr_svg_()
@@ -230,7 +230,7 @@ def test_notebook_reprs():
 
 
 def test_write_gif_keeps_distinct_frames(tmp_path):
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     images, durations = animation_frames(riddle, MOVES[:1], width=100, fps=4, seconds_per_move=1)
     write_gif(tmp_path / "x.gif", images, durations)
     assert PIL.open(tmp_path / "x.gif").n_frames == len(images)

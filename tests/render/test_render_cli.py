@@ -9,9 +9,9 @@ import pytest
 from typer.testing import CliRunner
 
 from displace.cli import app
-from displace.model.io import load_riddle
 from displace.motion.moves import Move
 from displace.motion.solution import Solution
+from displace.riddle.io import load
 
 PIL = pytest.importorskip("PIL.Image")
 runner = CliRunner()
@@ -19,7 +19,7 @@ runner = CliRunner()
 
 @pytest.fixture
 def solution_file(tmp_path):
-    riddle = load_riddle("thesis/translation")
+    riddle = load("thesis/translation")
     moves = [Move.parse("O -y 2"), Move.parse("M +y 2"), Move.parse("M +x 10")]
     path = tmp_path / "s.json"
     path.write_text(Solution.from_moves(riddle, moves, status="solved").dumps())

@@ -22,7 +22,7 @@ from search_graphs import (
 
 from displace.search import (
     Budget,
-    Status,
+    SearchStatus,
     astar,
     bfs,
     dijkstra,
@@ -40,7 +40,7 @@ def test_puzzle_bfs_dijkstra_astar_agree(start: tuple[int, ...]) -> None:
     b = bfs(start, puzzle_successors, puzzle_is_goal)
     d = dijkstra(start, puzzle_successors, puzzle_is_goal)
     a = astar(start, puzzle_successors, puzzle_is_goal, heuristic=puzzle_manhattan, admissible=True)
-    assert b.status is d.status is a.status is Status.SOLVED
+    assert b.status is d.status is a.status is SearchStatus.SOLVED
     assert len(b.path) == len(d.path) == len(a.path) == d.cost == a.cost
     assert b.optimal and d.optimal and a.optimal
     assert a.stats.expanded <= d.stats.expanded
@@ -93,7 +93,7 @@ def test_weighted_maze_bfs_is_fewest_moves_not_cheapest() -> None:
 def test_exhausted_when_goal_unreachable(algo) -> None:
     g = WALLED_OFF
     r = algo(g.start, g.successors, g.is_goal, heuristic=g.manhattan)
-    assert r.status is Status.EXHAUSTED and not r
+    assert r.status is SearchStatus.EXHAUSTED and not r
     assert r.path == () and r.cost is None and not r.optimal
     assert r.stats.reason == "exhausted"
     assert r.stats.distinct == 6  # the six cells of the left room
@@ -110,7 +110,7 @@ def test_start_is_goal(algo) -> None:
 @pytest.mark.parametrize("algo", [bfs, *BEST_FIRST])
 def test_node_budget_gives_up_with_stats(algo) -> None:
     r = algo((0, 0), infinite_successors, never, budget=Budget(nodes=50))
-    assert r.status is Status.GAVE_UP and not r
+    assert r.status is SearchStatus.GAVE_UP and not r
     assert r.stats.reason == "nodes"
     assert r.stats.expanded == 50
     assert r.stats.generated == 200
@@ -120,7 +120,7 @@ def test_node_budget_gives_up_with_stats(algo) -> None:
 @pytest.mark.parametrize("algo", [bfs, *BEST_FIRST])
 def test_seconds_budget_gives_up(algo) -> None:
     r = algo((0, 0), infinite_successors, never, budget=Budget(seconds=0.05))
-    assert r.status is Status.GAVE_UP
+    assert r.status is SearchStatus.GAVE_UP
     assert r.stats.reason == "seconds"
     assert 0.05 <= r.stats.seconds < 1.0
     assert r.stats.expanded > 0
@@ -138,7 +138,7 @@ def test_keyboard_interrupt_inside_successors(algo) -> None:
         return infinite_successors(cell)
 
     r = algo((0, 0), successors, never)
-    assert r.status is Status.GAVE_UP
+    assert r.status is SearchStatus.GAVE_UP
     assert r.stats.reason == "interrupted"
     assert r.stats.expanded == 30
     assert r.stats.generated == 29 * 4
@@ -153,7 +153,7 @@ def test_cancel_flag_from_another_thread(algo) -> None:
         r = algo((0, 0), infinite_successors, never, cancel=flag, budget=Budget(seconds=5))
     finally:
         timer.cancel()
-    assert r.status is Status.GAVE_UP and r.stats.reason == "cancelled"
+    assert r.status is SearchStatus.GAVE_UP and r.stats.reason == "cancelled"
     assert r.stats.seconds < 2
 
 
@@ -208,5 +208,5 @@ def test_unhashable_states_with_key() -> None:
 
 def test_memory_budget_gives_up() -> None:
     r = dijkstra((0, 0), infinite_successors, never, budget=Budget(memory_mb=2, nodes=500_000))
-    assert r.status is Status.GAVE_UP and r.stats.reason == "memory"
+    assert r.status is SearchStatus.GAVE_UP and r.stats.reason == "memory"
     assert 0 < r.stats.expanded < 500_000

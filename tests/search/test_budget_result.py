@@ -6,7 +6,7 @@ import threading
 
 import pytest
 
-from displace.search import Budget, Limits, Reason, SearchResult, Stats, Status, Step
+from displace.search import Budget, Limits, Reason, SearchResult, SearchStatus, Stats, Step
 from displace.search.result import Tally
 
 
@@ -108,11 +108,11 @@ def test_progress_is_rate_limited() -> None:
 
 def test_search_result_truthiness_and_views() -> None:
     path = (Step("a", 1, 1.0), Step("b", 2, 2.0))
-    solved = SearchResult(Status.SOLVED, path, 3.0, Stats(), True, 0)
+    solved = SearchResult(SearchStatus.SOLVED, path, 3.0, Stats(), True, 0)
     assert solved and solved.solved
     assert solved.moves == ("a", "b")
     assert solved.states == (0, 1, 2)
-    for status in (Status.EXHAUSTED, Status.GAVE_UP):
+    for status in (SearchStatus.EXHAUSTED, SearchStatus.GAVE_UP):
         assert not SearchResult(status, (), None, Stats())
     with pytest.raises(AttributeError):
         solved.cost = 1.0  # type: ignore[misc]

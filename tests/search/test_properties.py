@@ -11,7 +11,7 @@ from search_graphs import assert_valid_path, bellman_ford
 from displace.search import (
     ALGORITHMS,
     Budget,
-    Status,
+    SearchStatus,
     astar,
     bfs,
     dijkstra,
@@ -60,10 +60,10 @@ def test_dijkstra_matches_bellman_ford(graph) -> None:
     r = dijkstra(0, succ, goals.__contains__)
     expected = brute_force(n, edges, goals)
     if expected == math.inf:
-        assert r.status is Status.EXHAUSTED
+        assert r.status is SearchStatus.EXHAUSTED
         assert r.stats.distinct == sum(d < math.inf for d in bellman_ford(n, edges, 0))
     else:
-        assert r.status is Status.SOLVED and r.optimal
+        assert r.status is SearchStatus.SOLVED and r.optimal
         assert r.cost == expected
         assert_valid_path(r, 0, succ, goals.__contains__)
 
@@ -80,7 +80,7 @@ def test_astar_with_admissible_inconsistent_heuristic_is_optimal(graph, shrink) 
     r = astar(0, succ, goals.__contains__, heuristic=h.__getitem__, admissible=True)
     expected = brute_force(n, edges, goals)
     if expected == math.inf:
-        assert r.status is Status.EXHAUSTED
+        assert r.status is SearchStatus.EXHAUSTED
     else:
         assert r.optimal and r.cost == expected
 
@@ -92,7 +92,7 @@ def test_bfs_counts_moves(graph) -> None:
     r = bfs(0, successors_of(edges), goals.__contains__)
     expected = brute_force(n, edges, goals)
     if expected == math.inf:
-        assert r.status is Status.EXHAUSTED
+        assert r.status is SearchStatus.EXHAUSTED
     else:
         assert r and len(r.path) == expected == r.cost
 
@@ -110,9 +110,9 @@ def test_every_algorithm_returns_valid_paths(graph, h_values) -> None:
         if r:
             assert_valid_path(r, 0, succ, goals.__contains__)
         elif name in ("rta", "lrta"):
-            assert r.status is Status.GAVE_UP
+            assert r.status is SearchStatus.GAVE_UP
         else:  # complete on finite graphs, arbitrary heuristic
-            assert not reachable and r.status is Status.EXHAUSTED, name
+            assert not reachable and r.status is SearchStatus.EXHAUSTED, name
 
 
 def test_graph_successors_undirected_mapping() -> None:

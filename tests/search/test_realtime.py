@@ -14,7 +14,7 @@ from search_graphs import (
     puzzle_successors,
 )
 
-from displace.search import Budget, Status, dijkstra, graph_successors, lrta_star, rta_star
+from displace.search import Budget, SearchStatus, dijkstra, graph_successors, lrta_star, rta_star
 
 REALTIME = [rta_star, lrta_star]
 
@@ -62,7 +62,7 @@ def test_without_loop_pruning_the_walk_is_returned() -> None:
 def test_unreachable_goal_gives_up_on_budget(algo) -> None:
     g = WALLED_OFF
     r = algo(g.start, g.successors, g.is_goal, heuristic=g.manhattan, budget=Budget(nodes=300))
-    assert r.status is Status.GAVE_UP and not r
+    assert r.status is SearchStatus.GAVE_UP and not r
     assert r.stats.reason == "nodes" and r.stats.expanded == 300
 
 
@@ -70,7 +70,7 @@ def test_unreachable_goal_gives_up_on_budget(algo) -> None:
 def test_dead_end_is_stuck(algo) -> None:
     succ = graph_successors([("a", "b", 1.0)])
     r = algo("a", succ, lambda s: s == "z", budget=Budget(nodes=100))
-    assert r.status is Status.GAVE_UP and r.stats.reason == "stuck"
+    assert r.status is SearchStatus.GAVE_UP and r.stats.reason == "stuck"
 
 
 @pytest.mark.parametrize("algo", REALTIME)
@@ -85,7 +85,7 @@ def test_keyboard_interrupt(algo) -> None:
         return WALLED_OFF.successors(cell)
 
     r = algo(WALLED_OFF.start, successors, WALLED_OFF.is_goal)
-    assert r.status is Status.GAVE_UP and r.stats.reason == "interrupted"
+    assert r.status is SearchStatus.GAVE_UP and r.stats.reason == "interrupted"
     assert r.stats.expanded == 41
 
 

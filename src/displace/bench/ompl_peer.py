@@ -23,8 +23,8 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..model.pose import Pose
-from ..model.riddle import Riddle
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
 
 __all__ = ["GOAL_ANGLE_TOL", "GOAL_TOL", "OmplRun", "available", "plan", "step_length"]
 

@@ -16,8 +16,8 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..model.io import load_riddle
 from ..planners.registry import get_planner
+from ..riddle.io import load
 from ..search import Budget
 from .machine import machine_info
 
@@ -34,7 +34,7 @@ DEFAULT_PEERS = Path(__file__).resolve().parents[4] / "shared" / "peers" / "ompl
 
 
 def _auto_runs(name: str, runs: int, budget_s: float) -> dict[str, Any]:
-    riddle = load_riddle(name)
+    riddle = load(name)
     times, status, sol = [], [], None
     for _ in range(runs):
         p = get_planner("auto")(riddle)
@@ -50,7 +50,7 @@ def _auto_runs(name: str, runs: int, budget_s: float) -> dict[str, Any]:
         "solved": status.count("solved"),
         "median_s": round(statistics.median(times), 6),
         "times_s": [round(t, 6) for t in times],
-        "expanded": sol.stats.get("expanded") if sol else None,
+        "expanded": sol.stats.expanded if sol else None,
         "moves": len(sol.moves) if sol and sol.status == "solved" else None,
         "status": status[-1] if status else None,
     }
@@ -164,7 +164,7 @@ def run_ompl_bench(
         if run_ompl:
             from . import ompl_peer
 
-            riddle = load_riddle(name)
+            riddle = load(name)
             for p in planners:
                 runs = []
                 for seed in range(1, seeds + 1):

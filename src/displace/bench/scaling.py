@@ -111,7 +111,7 @@ def run_scaling(
             x0, y0, x1, y1 = riddle.bounds
             runs.append({
                 "seed": seed, "status": sol.status, "seconds": round(dt, 6),
-                "expanded": sol.stats.get("expanded"), "generated": sol.stats.get("generated"),
+                "expanded": sol.stats.expanded, "generated": sol.stats.generated,
                 "moves": len(sol.moves) if sol.status == "solved" else None,
                 "known_moves": len(known), "batch_s": b, "board": f"{x1 - x0:g}x{y1 - y0:g}",
             })

@@ -2,16 +2,15 @@
 
 Each run builds a fresh planner object (``get_planner(name)(riddle)``) and times
 ``planner.solve(budget=...)`` alone - the planner's search without
-:func:`displace.api.solve`'s clean-up and verification - after one untimed
+:func:`displace.solve`'s clean-up and verification - after one untimed
 warm-up solve per planner (:data:`WARM_UP`).  The verifier's time on the found
 solution is measured separately (``verify_s``).  A case that gives up (its
 budget ran out) in the first run is not repeated.
 
-The thesis's own figures (:data:`THESIS_TABLES`) are transcribed from
-``shared/thesis/thesis.md``, chapter 5, Tables 5.1 (rotation, translation), 5.2
-(2 and 4 objects), 5.3 (6 and 8 objects) and 5.4 (counterheuristic; the thesis's
-"fList with cells" row is fCell); the pList figure for counterheuristic
-(">57600, abandoned") is from ``shared/thesis/riddles.json`` ``thesis_median_s``.
+The thesis's own figures are in :mod:`.thesis_figures`, its Figure 5.5 redrawn by
+:mod:`.thesis_plot`.  :func:`run_and_write` runs a benchmark and writes its result
+files, named for what they hold (:func:`default_stem`: ``thesis-auto-flist-fcell``,
+``showcase-auto``, ``all-riddles-all-planners``…).
 """
 
 from __future__ import annotations
@@ -25,20 +24,22 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from ..model.io import bundled_names, load_riddle
+from ..exceptions import UnknownNameError
 from ..planners.registry import get_planner
+from ..riddle.io import bundled_names, load
 from ..search import Budget
-from ..verify import verify_solution
+from ..verifier import verify_solution
 from .machine import machine_info
+from .thesis_figures import THESIS_NOTES, THESIS_TABLES
 
 __all__ = [
     "COLUMNS",
     "PLANNERS",
     "THESIS_RIDDLES",
-    "THESIS_TABLES",
+    "default_stem",
     "format_table",
-    "plot_figure_55",
     "resolve_riddles",
+    "run_and_write",
     "run_case",
     "run_thesis",
     "write_results",
@@ -57,57 +58,6 @@ THESIS_RIDDLES = (
 PLANNERS = ("plist", "flist", "fcell", "auto")
 #: solved once by every planner before anything is timed (see :func:`run_thesis`)
 WARM_UP = "thesis/translation"
-
-#: (fastest, slowest, median) seconds per riddle and planner, from thesis.md Tables 5.1-5.4
-THESIS_TABLES: dict[str, dict[str, tuple[float, float, float]]] = {
-    "rotation": {
-        "plist": (18.8819, 22.8457, 21.0269),
-        "flist": (0.1176, 0.1635, 0.1296),
-        "fcell": (0.3404, 0.4012, 0.3698),
-    },
-    "translation": {
-        "plist": (0.1211, 0.1272, 0.1231),
-        "flist": (0.0291, 0.0504, 0.0367),
-        "fcell": (0.2894, 0.4112, 0.3358),
-    },
-    "obstacles-2": {
-        "plist": (4.7801, 5.1930, 4.9305),
-        "flist": (0.6242, 0.8082, 0.6747),
-        "fcell": (0.1362, 0.1591, 0.1472),
-    },
-    "obstacles-4": {
-        "plist": (85.1726, 90.9629, 89.3621),
-        "flist": (7.3608, 8.1557, 7.7242),
-        "fcell": (13.2560, 14.0114, 13.5623),
-    },
-    "obstacles-6": {
-        "plist": (395.0670, 415.7986, 403.9329),
-        "flist": (32.6039, 34.4411, 33.7001),
-        "fcell": (49.1205, 51.2846, 50.3155),
-    },
-    "obstacles-8": {
-        "plist": (1790.5, 1972.5, 1855.4),
-        "flist": (30.4606, 33.9077, 32.1049),
-        "fcell": (95.5828, 106.6468, 100.63497),
-    },
-    "counterheuristic": {
-        "flist": (34234.0, 35599.0, 34917.0),
-        "fcell": (24.036, 27.8225, 25.001),
-    },
-}
-#: thesis figures that are not numbers
-THESIS_NOTES = {("counterheuristic", "plist"): ">57600 (abandoned)"}
-
-#: number of movable objects besides the main piece, for Figure 5.5
-OBJECTS = {
-    "rotation": 1,
-    "translation": 1,
-    "obstacles-2": 2,
-    "obstacles-4": 4,
-    "obstacles-6": 6,
-    "obstacles-8": 8,
-    "obstacles-12": 12,
-}
 
 COLUMNS = (
     "riddle",
@@ -133,12 +83,15 @@ COLUMNS = (
 def resolve_riddles(spec: Sequence[str] | None) -> list[str]:
     """Riddle names from a command line: default the thesis's; ``all`` adds every bundled one.
 
-    ``showcase`` stands for the thesis's four showcase riddles (its Figures 1.1 and 6.1).
+    ``showcase`` stands for the thesis's four showcase riddles (its Figures 1.1 and 6.1),
+    a group's name (``puzzles``) for the riddles of that group.
 
     >>> resolve_riddles(["obstacles-2"])
     ['thesis/obstacles-2']
     >>> resolve_riddles(["showcase"])
     ['discussion/spiral', 'intro/boxes', 'intro/half-discs', 'intro/rings']
+    >>> resolve_riddles(["puzzles"])[:2]
+    ['puzzles/klotski', 'puzzles/pennant']
     >>> len(resolve_riddles(["all"])) >= len(THESIS_RIDDLES)
     True
     """
@@ -158,12 +111,14 @@ def resolve_riddles(spec: Sequence[str] | None) -> list[str]:
                 picked = list(THESIS_RIDDLES)
             elif s == "showcase":
                 picked = sorted(n for n in names if n.split("/")[0] in ("intro", "discussion"))
+            elif s in {n.split("/")[0] for n in names}:
+                picked = sorted(n for n in names if n.split("/")[0] == s)
             elif s in names or Path(s).exists():
                 picked = [s]
             elif f"thesis/{s}" in names:
                 picked = [f"thesis/{s}"]
             else:
-                raise ValueError(f"unknown riddle {s!r}")
+                raise UnknownNameError(f"unknown riddle {s!r}")
             out += [p for p in picked if p not in out]
     return out
 
@@ -177,7 +132,7 @@ def run_case(
     log: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
     """``runs`` timed runs of one planner on one riddle, each from a fresh planner object."""
-    riddle = load_riddle(riddle_name)
+    riddle = load(riddle_name)
     cls = get_planner(planner)
     times: list[float] = []
     verify: list[float] = []
@@ -214,8 +169,8 @@ def run_case(
         "slowest_s": round(max(times), 6),
         "median_s": round(median, 6),
         "verify_s": round(statistics.median(verify), 6) if verify else None,
-        "expanded": sol.stats.get("expanded") if sol else None,
-        "generated": sol.stats.get("generated") if sol else None,
+        "expanded": sol.stats.expanded if sol else None,
+        "generated": sol.stats.generated if sol else None,
         "moves": len(sol.moves) if sol and sol.status == "solved" else None,
         "thesis_fastest_s": thesis[0] if thesis else None,
         "thesis_slowest_s": thesis[1] if thesis else None,
@@ -245,7 +200,7 @@ def run_thesis(
     """
     planners = list(planners)
     for planner in planners:
-        get_planner(planner)(load_riddle(WARM_UP)).solve(budget=Budget(seconds=10))
+        get_planner(planner)(load(WARM_UP)).solve(budget=Budget(seconds=10))
     rows = []
     for name in riddles or THESIS_RIDDLES:
         for planner in planners:
@@ -365,81 +320,71 @@ def write_results(
     return csv_path, json_path
 
 
-def plot_figure_55(rows: Sequence[dict[str, Any]], path: Path) -> Path | None:
-    """Like the thesis's Figure 5.5: median seconds vs movable objects, one line per planner.
+def default_stem(riddles: Sequence[str] | None, planners: Sequence[str]) -> str:
+    """A file name stem that says what a run holds: its riddles, then its planners.
 
-    Ours solid with filled markers, the thesis's dashed with hollow markers, log scale.
-    Returns ``None`` when matplotlib is missing.
+    >>> default_stem(None, ["auto", "flist", "fcell"])
+    'thesis-auto-flist-fcell'
+    >>> default_stem(["showcase"], ["auto"]), default_stem(["all"], list(PLANNERS))
+    ('showcase-auto', 'all-riddles-all-planners')
+    >>> default_stem(["intro/boxes"], ["flist", "fcell", "plist"])
+    'intro-boxes-thesis-planners'
     """
-    try:
-        import matplotlib
+    spec = [s.strip() for item in riddles or ["thesis"] for s in item.split(",") if s.strip()]
 
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:  # pragma: no cover
-        return None
-    colours = {"plist": "tab:red", "flist": "tab:blue", "fcell": "tab:orange", "auto": "tab:green"}
-    marks = {"plist": "o", "flist": "s", "fcell": "^", "auto": "D"}
-    fig, ax = plt.subplots(figsize=(7.5, 5))
-    by: dict[str, dict[int, list[float]]] = {}
-    gave: dict[str, list[tuple[int, float]]] = {}
-    for r in rows:
-        short = r["riddle"].split("/", 1)[-1]
-        if not r["riddle"].startswith("thesis/") or short not in OBJECTS:
-            continue
-        if r["status"] == "solved":
-            by.setdefault(r["planner"], {}).setdefault(OBJECTS[short], []).append(r["median_s"])
-        else:
-            gave.setdefault(r["planner"], []).append((OBJECTS[short], r["median_s"]))
-    for planner, pts in by.items():
-        xs = sorted(pts)
-        ys = [statistics.median(pts[x]) for x in xs]
-        ax.plot(
-            xs,
-            ys,
-            "-",
-            marker=marks.get(planner, "o"),
-            color=colours.get(planner),
-            label=f"{planner} (ours)",
-        )
-    for planner, pts in gave.items():
-        xs, ys = zip(*pts, strict=True)
-        ax.scatter(
-            xs,
-            ys,
-            marker="x",
-            color=colours.get(planner),
-            s=60,
-            label=f"{planner} (ours, gave up at budget)",
-        )
-    for planner in ("plist", "flist", "fcell"):
-        pts = {}
-        for short, n in OBJECTS.items():
-            t = THESIS_TABLES.get(short, {}).get(planner)
-            if t:
-                pts.setdefault(n, []).append(t[2])
-        xs = sorted(pts)
-        ys = [statistics.median(pts[x]) for x in xs]
-        ax.plot(
-            xs,
-            ys,
-            "--",
-            marker=marks[planner],
-            mfc="none",
-            color=colours[planner],
-            label=f"{planner} (thesis)",
-        )
-    ax.set_yscale("log")
-    ax.set_xlabel("movable objects besides the main piece (rotation/translation = 1)")
-    ax.set_ylabel("median seconds (log)")
-    ax.set_title(
-        "Time vs objects, after thesis Figure 5.5 (1 object: median of rotation, translation)"
-    )
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, ncol=2)
-    fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    def name(s: str) -> str:
+        return Path(s).stem if s.endswith(".json") else s.replace("/", "-")
+
+    if spec == ["all"]:
+        what = "all-riddles"
+    elif len(spec) == 1:
+        what = name(spec[0])
+    else:
+        what = "riddles-" + "-".join(name(s).split("-", 1)[-1] if "/" in s else name(s) for s in spec)
+    chosen = [p.lower() for p in planners]
+    if set(chosen) == set(PLANNERS):
+        who = "all-planners"
+    elif set(chosen) == set(PLANNERS) - {"auto"}:
+        who = "thesis-planners"
+    else:
+        who = "-".join(chosen)
+    return f"{what}-{who}"
+
+
+def run_and_write(
+    riddles: Sequence[str] | None,
+    planners: Sequence[str] | None,
+    *,
+    runs: int = 10,
+    budget_s: float = 60.0,
+    overrides: dict[str, tuple[int, float]] | None = None,
+    out: Path = Path("benchmarks/results"),
+    stem: str | None = None,
+    plot: bool = True,
+    log: Callable[[str], None] | None = None,
+) -> tuple[str, list[Path]]:
+    """Run the benchmark (``displace bench thesis``) and write its files; the table and the paths.
+
+    Writes ``STEM.csv``, ``STEM.json``, ``STEM.txt`` and (with ``plot`` and
+    matplotlib) ``STEM-figure-5.5.png`` to ``out``; ``stem`` defaults to
+    :func:`default_stem`.
+    """
+    names = resolve_riddles(riddles)
+    chosen = [p.lower() for p in (planners or PLANNERS)]
+    stem = stem or default_stem(riddles, chosen)
+    extra = dict(overrides or {})
+    rows = run_thesis(names, chosen, runs=runs, budget_s=budget_s, overrides=extra, log=log)
+    text = format_table(rows)
+    settings = {"runs": runs, "budget_s": budget_s, "planners": chosen, "riddles": names,
+                "overrides": {k: list(v) for k, v in extra.items()}}  # fmt: skip
+    out = Path(out)
+    paths = list(write_results(rows, out, stem, settings=settings))
+    (out / f"{stem}.txt").write_text(text + "\n", encoding="utf-8")
+    paths.append(out / f"{stem}.txt")
+    if plot:
+        from .thesis_plot import plot_figure_55
+
+        png = plot_figure_55(rows, out / f"{stem}-figure-5.5.png")
+        if png:
+            paths.append(png)
+    return text, paths

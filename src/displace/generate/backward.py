@@ -12,7 +12,7 @@ Examples
 >>> riddle, moves = backward_riddle(7, pieces=4)
 >>> len(riddle.pieces), riddle.main is not None, len(moves) > 0
 (4, True, True)
->>> from displace.verify import verify_moves
+>>> from displace.verifier import verify_moves
 >>> bool(verify_moves(riddle, moves))
 True
 """
@@ -21,13 +21,15 @@ from __future__ import annotations
 
 import random
 
-from ..model.io import loads_riddle
-from ..model.jsontext import compact_json
-from ..model.pose import Pose
-from ..model.riddle import Riddle
-from ..motion.generate import MoveGenerator
-from ..motion.model import MoveModel
+from ..exceptions import GeneratorError
+from ..geometry.outlines import union_outline
+from ..motion.move_model import MoveModel
 from ..motion.moves import Move, Rotate, Translate
+from ..motion.successors import MoveGenerator
+from ..riddle.io import loads
+from ..riddle.jsontext import compact_json
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
 
 __all__ = ["POLYOMINOES", "backward_riddle", "inverse"]
 
@@ -44,32 +46,8 @@ POLYOMINOES: dict[str, tuple[tuple[int, int], ...]] = {
 
 
 def _outline(cells: tuple[tuple[int, int], ...]) -> list[tuple[int, int]]:
-    """Counter-clockwise outline of a union of unit cells (edges shared by two cells cancel)."""
-    edges: set[tuple[tuple[int, int], tuple[int, int]]] = set()
-    for x, y in cells:
-        for a, b in (
-            ((x, y), (x + 1, y)),
-            ((x + 1, y), (x + 1, y + 1)),
-            ((x + 1, y + 1), (x, y + 1)),
-            ((x, y + 1), (x, y)),
-        ):
-            if (b, a) in edges:
-                edges.remove((b, a))
-            else:
-                edges.add((a, b))
-    nxt = dict(edges)
-    start = min(nxt)
-    ring = [start]
-    while (p := nxt[ring[-1]]) != start:
-        ring.append(p)
-    # drop collinear vertices
-    out = []
-    n = len(ring)
-    for k in range(n):
-        (x0, y0), (x1, y1), (x2, y2) = ring[k - 1], ring[k], ring[(k + 1) % n]
-        if (x1 - x0) * (y2 - y1) - (y1 - y0) * (x2 - x1) != 0:
-            out.append(ring[k])
-    return out
+    """Counter-clockwise outline of a union of unit cells."""
+    return union_outline((x, y, x + 1, y + 1) for x, y in cells)
 
 
 def inverse(move: Move) -> Move:
@@ -145,7 +123,7 @@ def backward_riddle(
             "targets": [{"piece": "M", "anchor": doc_pieces[0]["anchor"], "angle": 0}],
             "rotation_step": 90,
         }
-        goal = loads_riddle(compact_json(goal_doc))
+        goal = loads(compact_json(goal_doc))
         gen = MoveGenerator(goal, MoveModel(frozenset({"lattice"}), frozenset({"step"}), False))
         state = goal.start_state()
         back: list[Move] = []
@@ -158,7 +136,7 @@ def backward_riddle(
         if state[0][:2] == goal.start_state()[0][:2]:
             continue  # the main piece ended where it started: nothing to solve
         return _riddle_from(goal, goal_doc, state), [inverse(m) for m in reversed(back)]
-    raise RuntimeError(f"seed {seed}: could not build a riddle with {pieces} pieces")
+    raise GeneratorError(f"seed {seed}: could not build a riddle with {pieces} pieces")
 
 
 def _riddle_from(goal: Riddle, doc: dict, state: tuple[Pose, ...]) -> Riddle:
@@ -171,4 +149,4 @@ def _riddle_from(goal: Riddle, doc: dict, state: tuple[Pose, ...]) -> Riddle:
     main = goal.pieces[0]
     doc["targets"] = [{"piece": "M", "anchor": list(main.anchor), "angle": main.angle}]
     doc["description"] = "Generated backwards from a goal arrangement (solvable by construction)."
-    return loads_riddle(compact_json(doc))
+    return loads(compact_json(doc))

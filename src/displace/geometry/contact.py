@@ -3,7 +3,7 @@
 Pairwise functions take convex CCW vertex arrays (or :class:`Polygon`); the
 ``shape_*`` versions take :class:`Shape` unions of convex parts and return the
 minimum over part pairs that survive a bounding-circle broad phase. All of them
-share the vectorised kernels in :mod:`.packed` (slides) and :mod:`.arcs` (turns).
+share the vectorised kernels in :mod:`.separating_axes` (slides) and :mod:`.turns` (turns).
 """
 
 from __future__ import annotations
@@ -11,11 +11,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .arcs import sweep_angle
-from .packed import pack, repad, sweep_entry
 from .polygon import Polygon, as_points
+from .separating_axes import pack, repad, sweep_entry
 from .shape import Shape
 from .tolerance import Tolerance
+from .turns import sweep_angle
 
 __all__ = [
     "eps_of",
@@ -66,7 +66,7 @@ def free_travel(
 
     ``inf`` when never blocked; 0 when touching and the direction pushes in, or
     when already overlapping; a slide along a shared edge is free. See
-    :func:`.packed.sweep_entry` for the exact rule.
+    :func:`.separating_axes.sweep_entry` for the exact rule.
 
     Examples
     --------
@@ -94,7 +94,7 @@ def free_angle(
     """How far (radians) convex ``a`` can turn about ``centre`` before its interior meets ``b``'s.
 
     ``sense`` is +1 for counter-clockwise, -1 for clockwise; ``centre`` may lie
-    outside ``a``. ``inf`` when the full turn is free. See :mod:`.arcs`.
+    outside ``a``. ``inf`` when the full turn is free. See :mod:`.turns`.
 
     Examples
     --------

@@ -7,8 +7,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .packed import pack, sat_depth
 from .polygon import as_points
+from .separating_axes import pack, sat_depth
 
 __all__ = ["disc_blocked_intervals", "distance", "penetration_depth", "point_segment_distances"]
 

@@ -12,16 +12,19 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .rigid import cos_sin
+
 __all__ = [
     "Polygon",
     "area",
     "as_points",
     "bounds",
     "centroid",
+    "first_self_intersection",
     "is_convex",
+    "long_edge_directions",
     "normalized",
     "readonly",
-    "self_intersections",
     "signed_area",
     "transformed",
 ]
@@ -108,6 +111,23 @@ def centroid(points: ArrayLike) -> Points:
         return readonly(origin + p.mean(axis=0))
     c = ((p + q) * cross[:, None]).sum(axis=0) / (6.0 * a)
     return readonly(origin + c)
+
+
+def long_edge_directions(points: ArrayLike, fraction: float = 0.5) -> Points:
+    """Directions (degrees, as ``atan2``) of the edges at least ``fraction`` of the longest.
+
+    Short edges (the facets of a polygonised arc) are left out.
+
+    Examples
+    --------
+    >>> long_edge_directions([(0, 0), (4, 0), (4, 1), (0, 1)]).tolist()
+    [0.0, 180.0]
+    """
+    pts = as_points(points)
+    d = np.roll(pts, -1, axis=0) - pts
+    length = np.hypot(d[:, 0], d[:, 1])
+    d = d[length >= fraction * length.max()]
+    return np.degrees(np.arctan2(d[:, 1], d[:, 0]))
 
 
 def bounds(points: ArrayLike) -> tuple[float, float, float, float]:
@@ -206,20 +226,20 @@ def normalized(points: ArrayLike) -> Points:
 
 def transformed(
     points: ArrayLike,
-    angle: float = 0.0,
+    degrees: float = 0.0,
     about: ArrayLike = (0.0, 0.0),
     translation: ArrayLike = (0.0, 0.0),
 ) -> Points:
-    """Rotate ``points`` by ``angle`` radians (CCW) about ``about``, then translate.
+    """Turn ``points`` by ``degrees`` (CCW) about ``about``, then translate (see :mod:`.rigid`).
 
     Examples
     --------
-    >>> transformed([(1, 0)], np.pi / 2, about=(0, 0), translation=(1, 1)).round(12).tolist()
+    >>> transformed([(1, 0)], 90.0, about=(0, 0), translation=(1, 1)).tolist()
     [[1.0, 2.0]]
     """
     p = as_points(points)
     c = np.asarray(about, dtype=np.float64)
-    cos, sin = np.cos(angle), np.sin(angle)
+    cos, sin = cos_sin(degrees)
     rel = p - c
     out = np.empty_like(rel)
     out[:, 0] = cos * rel[:, 0] - sin * rel[:, 1]
@@ -227,50 +247,72 @@ def transformed(
     return out + c + np.asarray(translation, dtype=np.float64)
 
 
-def self_intersections(points: ArrayLike) -> list[tuple[int, int, tuple[float, float]]]:
-    """Pairs of edges that meet where a simple polygon's edges must not.
+def first_self_intersection(points: ArrayLike) -> tuple[int, int, tuple[float, float]] | None:
+    """The first pair of non-adjacent edges that touch or cross, with a point they share.
 
-    Edge ``i`` runs from vertex ``i`` to ``i + 1``. Reported: non-adjacent edges that
-    touch or cross, and adjacent edges that fold back onto each other. An empty list
-    means the polygon is simple. O(n^2), vectorised.
+    Edge ``i`` runs from vertex ``i`` to ``i + 1``; pairs are tried in order of
+    ``i``, then ``j``, boxes first, so a long simple polygon is cheap.  Collinear
+    overlap counts as touching.  ``None`` when no two non-adjacent edges meet
+    (adjacent edges folding back onto each other are not looked for).
 
     Examples
     --------
-    >>> self_intersections([(0, 0), (2, 0), (2, 2), (0, 2)])
-    []
-    >>> self_intersections([(0, 0), (2, 2), (2, 0), (0, 2)])  # a bow-tie
-    [(0, 2, (1.0, 1.0))]
+    >>> first_self_intersection([(0, 0), (2, 0), (2, 2), (0, 2)]) is None
+    True
+    >>> first_self_intersection([(0, 0), (2, 2), (2, 0), (0, 2)])  # a bow-tie
+    (0, 2, (1.0, 1.0))
     """
-    p = as_points(points)
-    n = len(p)
-    a, d = p, np.roll(p, -1, axis=0) - p
-    i, j = np.triu_indices(n, k=1)
-    adjacent = (j == i + 1) | ((i == 0) & (j == n - 1))
-    ai, di, aj, dj = a[i], d[i], a[j], d[j]
-    w = aj - ai
-    denom = di[:, 0] * dj[:, 1] - di[:, 1] * dj[:, 0]
-    scale = max(float(np.abs(p).max()), 1e-300) ** 2 * _DEGENERATE
-    found: list[tuple[int, int, tuple[float, float]]] = []
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = (w[:, 0] * dj[:, 1] - w[:, 1] * dj[:, 0]) / denom
-        t = (w[:, 0] * di[:, 1] - w[:, 1] * di[:, 0]) / denom
-    crossing = (np.abs(denom) > scale) & (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1) & ~adjacent
-    for k in np.flatnonzero(crossing):
-        x = ai[k] + s[k] * di[k]
-        found.append((int(i[k]), int(j[k]), (float(x[0]), float(x[1]))))
-    # parallel pairs: collinear overlap (including adjacent edges folding back)
-    offset = np.abs(w[:, 0] * di[:, 1] - w[:, 1] * di[:, 0])
-    for k in np.flatnonzero((np.abs(denom) <= scale) & (offset <= scale)):
-        dd = float(di[k] @ di[k])
-        if dd == 0.0:
-            continue
-        t0 = float(w[k] @ di[k]) / dd
-        t1 = float((w[k] + dj[k]) @ di[k]) / dd
-        lo, hi = max(min(t0, t1), 0.0), min(max(t0, t1), 1.0)
-        if hi > lo + (_DEGENERATE if adjacent[k] else -_DEGENERATE):
-            x = ai[k] + lo * di[k]
-            found.append((int(i[k]), int(j[k]), (float(x[0]), float(x[1]))))
-    return sorted(found)
+    a = as_points(points)
+    n = len(a)
+    b = np.roll(a, -1, axis=0)
+    lo = np.minimum(a, b)
+    hi = np.maximum(a, b)
+    scale = float(np.ptp(a, axis=0).max()) or 1.0
+    tiny = 1e-12 * scale
+    for i in range(n):
+        # bounding boxes first, then exact orientation tests
+        cand = np.nonzero(
+            (lo[:, 0] <= hi[i, 0] + tiny)
+            & (hi[:, 0] >= lo[i, 0] - tiny)
+            & (lo[:, 1] <= hi[i, 1] + tiny)
+            & (hi[:, 1] >= lo[i, 1] - tiny)
+        )[0]
+        for j in cand:
+            if j <= i or j == (i + 1) % n or i == (j + 1) % n:
+                continue
+            hit = _segment_hit(a[i], b[i], a[j], b[j], tiny)
+            if hit is not None:
+                return i, int(j), hit
+    return None
+
+
+def _segment_hit(
+    p: Points, p2: Points, q: Points, q2: Points, tiny: float
+) -> tuple[float, float] | None:
+    """A point segments ``p p2`` and ``q q2`` share, or ``None`` (collinear overlap touches)."""
+    r = p2 - p
+    s = q2 - q
+    denom = r[0] * s[1] - r[1] * s[0]
+    qp = q - p
+    if abs(denom) <= tiny * (abs(r).sum() + abs(s).sum()):
+        # parallel: collinear overlap counts as touching
+        cross = qp[0] * r[1] - qp[1] * r[0]
+        if abs(cross) > tiny * (abs(r).sum() + 1.0):
+            return None
+        rr = float(r @ r) or 1.0
+        t0 = float(qp @ r) / rr
+        t1 = float((q2 - p) @ r) / rr
+        lo, hi = max(0.0, min(t0, t1)), min(1.0, max(t0, t1))
+        if lo <= hi:
+            pt = p + lo * r
+            return float(pt[0]), float(pt[1])
+        return None
+    t = (qp[0] * s[1] - qp[1] * s[0]) / denom
+    u = (qp[0] * r[1] - qp[1] * r[0]) / denom
+    if -1e-12 <= t <= 1 + 1e-12 and -1e-12 <= u <= 1 + 1e-12:
+        pt = p + t * r
+        return float(pt[0]), float(pt[1])
+    return None
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -319,9 +361,9 @@ class Polygon:
 
     def transformed(
         self,
-        angle: float = 0.0,
+        degrees: float = 0.0,
         about: ArrayLike = (0.0, 0.0),
         translation: ArrayLike = (0.0, 0.0),
     ) -> Polygon:
-        """This polygon rotated by ``angle`` about ``about``, then translated."""
-        return Polygon(transformed(self.points, angle, about, translation))
+        """This polygon turned by ``degrees`` about ``about``, then translated."""
+        return Polygon(transformed(self.points, degrees, about, translation))

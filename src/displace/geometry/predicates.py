@@ -6,8 +6,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .contact import eps_of
-from .packed import pack, repad, sat_depth
 from .polygon import as_points
+from .separating_axes import pack, repad, sat_depth
 from .shape import Shape
 from .tolerance import Tolerance
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -10,8 +9,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .decompose import convex_parts
-from .packed import edge_normals
 from .polygon import area, as_points, centroid, normalized
+from .rigid import cos_sin
+from .separating_axes import edge_normals
 
 __all__ = ["Shape"]
 
@@ -28,7 +28,7 @@ class Shape:
     """Union of convex CCW parts (interiors disjoint) plus derived, read-only data.
 
     ``vertices``/``normals`` are the parts packed to a common vertex count (see
-    :func:`displace.geometry.packed.pack`); ``centres``/``radii`` are per-part
+    :func:`displace.geometry.separating_axes.pack`); ``centres``/``radii`` are per-part
     bounding circles (about each part's vertex mean) for broad phases.
 
     Examples
@@ -36,8 +36,8 @@ class Shape:
     >>> ell = Shape.from_polygon([(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)])
     >>> len(ell.parts), ell.bounds
     (2, (0.0, 0.0, 2.0, 2.0))
-    >>> np.round(ell.transformed(np.pi, about=(1, 1)).bounds, 12).tolist() == [0, 0, 2, 2]
-    True
+    >>> ell.transformed(180.0, about=(1, 1)).bounds
+    (0.0, 0.0, 2.0, 2.0)
     """
 
     parts: tuple[Array, ...]
@@ -124,30 +124,31 @@ class Shape:
 
     def transformed(
         self,
-        angle: float = 0.0,
+        degrees: float = 0.0,
         about: ArrayLike = (0.0, 0.0),
         translation: ArrayLike = (0.0, 0.0),
     ) -> Shape:
-        """This shape rotated by ``angle`` (CCW) about ``about``, then translated.
+        """This shape turned by ``degrees`` (CCW) about ``about``, then translated.
 
         The packed arrays are moved directly (no re-packing); a pure translation
-        keeps the normals.
+        keeps the normals.  The turn is :func:`.rigid.cos_sin`'s (exact at
+        quarter turns).
 
         Examples
         --------
         >>> sq = Shape.from_polygon([(0, 0), (1, 0), (1, 1), (0, 1)])
         >>> sq.transformed(translation=(2, 3)).bounds
         (2.0, 3.0, 3.0, 4.0)
-        >>> np.round(sq.transformed(np.pi / 2).parts[0], 12).tolist()
+        >>> sq.transformed(90.0).parts[0].tolist()
         [[0.0, 0.0], [0.0, 1.0], [-1.0, 1.0], [-1.0, 0.0]]
         """
         ax, ay = about
         tx, ty = translation
         ax, ay, tx, ty = float(ax), float(ay), float(tx), float(ty)
-        angle = float(angle)
+        degrees = float(degrees)
         new = object.__new__(Shape)
         v = self.vertices
-        if angle == 0.0:
+        if degrees == 0.0:
             # (p - about) + about + translation, as polygon.transformed computes it
             out = (v - (ax, ay)) + (ax, ay)
             out += (tx, ty)
@@ -156,7 +157,7 @@ class Shape:
             centres += (tx, ty)
             new._fill(out, self.normals, self._sizes, centres, self.radii)
             return new
-        cos, sin = math.cos(angle), math.sin(angle)
+        cos, sin = cos_sin(degrees)
         rel = v - (ax, ay)
         out = np.empty_like(rel)
         out[..., 0] = cos * rel[..., 0] - sin * rel[..., 1]

@@ -8,8 +8,8 @@ sliding-block puzzles with many equal blocks explode.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> r = load_riddle("thesis/obstacles-2")
+>>> from displace.riddle.io import load
+>>> r = load("thesis/obstacles-2")
 >>> key = StateKey(r)
 >>> key.groups   # O1 and O2 are both unit squares with the same moves
 ((1, 2),)
@@ -23,8 +23,8 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Hashable
 
-from ..model.pose import Pose
-from ..model.riddle import Riddle
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
 from .world import State
 
 __all__ = ["StateKey"]

@@ -13,7 +13,7 @@ Examples
 Translate(piece='O2', dx=0.0, dy=-2.5)
 >>> str(m), str(Move.parse("M rot +90")), str(Move.parse("M by 1.5,-2"))
 ('O2 -y 2.5', 'M rot +90', 'M by 1.5,-2')
->>> from displace.model.pose import Pose
+>>> from displace.riddle.pose import Pose
 >>> Move.parse("M rot -90").apply(Pose(2.5, 5.0, 0.0))
 Pose(x=2.5, y=5.0, angle=-90.0)
 """
@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 from ..exceptions import InvalidMoveError
-from ..model.pose import Pose
+from ..riddle.pose import Pose
 
 __all__ = ["Move", "Rotate", "Translate"]
 

@@ -1,9 +1,12 @@
 """The solution file ``displace-solution/1``: a verdict, the moves and the statistics.
 
+A :class:`Solution` carries a :class:`Verdict` (``status`` in the file), the moves
+with the pose each moved piece reaches, and the planner's :class:`SolutionStats`.
+
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> r = load_riddle("thesis/translation")
+>>> from displace.riddle.io import load
+>>> r = load("thesis/translation")
 >>> sol = Solution.from_moves(r, [Move.parse("O +y 2"), Move.parse("M +x 10")], status="solved")
 >>> doc = sol.to_document()
 >>> doc["moves"][1]
@@ -16,20 +19,94 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
-from typing import Any, Literal
+from dataclasses import asdict, dataclass, fields
+from enum import StrEnum
+from typing import Any
 
 from ..exceptions import RiddleFormatError
-from ..model.jsontext import compact_json, tidy_number
-from ..model.pose import Pose
-from ..model.problems import Problem
-from ..model.riddle import Riddle
+from ..riddle.jsontext import compact_json, tidy_number
+from ..riddle.pose import Pose
+from ..riddle.problems import Problem
+from ..riddle.riddle import Riddle
 from .moves import Move, Rotate, Translate
 
-__all__ = ["SOLUTION_FORMAT", "Solution", "replay_poses"]
+__all__ = ["SOLUTION_FORMAT", "Solution", "SolutionStats", "Verdict", "replay_poses"]
 
 SOLUTION_FORMAT = "displace-solution/1"
-Status = Literal["solved", "unsolvable", "gave_up"]
+
+
+class Verdict(StrEnum):
+    """What an answer says about its riddle; equal to its string (``"solved"``).
+
+    A planner's search ends in a :class:`~displace.search.SearchStatus`; the planner
+    turns it into a verdict in one place (:mod:`displace.planners.base`).
+
+    Examples
+    --------
+    >>> Verdict("gave_up") is Verdict.GAVE_UP, Verdict.SOLVED == "solved"
+    (True, True)
+    """
+
+    SOLVED = "solved"
+    """The moves reach every target (and the verifier replayed them, from :func:`displace.solve`)."""
+    UNSOLVABLE = "unsolvable"
+    """The planner's move model was searched to the end without reaching the targets
+    (:attr:`Solution.model` names that model)."""
+    GAVE_UP = "gave_up"
+    """A limit was reached or the search was stopped; nothing is claimed
+    (:attr:`SolutionStats.reason` says why)."""
+
+
+@dataclass(frozen=True, slots=True)
+class SolutionStats:
+    """What a planner spent finding an answer: ``stats`` in the solution file.
+
+    The fields after ``node`` are set only by those who know them; the file leaves
+    out the unset ones.
+
+    Examples
+    --------
+    >>> st = SolutionStats(planner="flist", search="astar", expanded=4)
+    >>> st.expanded, "tiers" in st.to_document()
+    (4, False)
+    >>> SolutionStats.from_document(st.to_document()) == st
+    True
+    """
+
+    planner: str = ""
+    search: str = ""
+    heuristic: str = ""
+    expanded: int = 0
+    """Nodes expanded (successor calls)."""
+    generated: int = 0
+    """Successors received."""
+    peak_frontier: int = 0
+    distinct: int = 0
+    """Distinct nodes expanded."""
+    seconds: float = 0.0
+    """The search's own wall time."""
+    reason: str = ""
+    """Why the search stopped: a :class:`~displace.search.Reason` (``"goal"``, ``"nodes"``…)."""
+    node: str = ""
+    """What one search node is, in words."""
+    tiers: int | None = None
+    """``auto``: how many tiers of move models it searched."""
+    found_moves: int | None = None
+    """:func:`displace.solve`: the moves before clean-up."""
+    verified: bool | None = None
+    """:func:`displace.solve`: the independent verifier accepted the answer."""
+    total_seconds: float | None = None
+    """:func:`displace.solve`: planner, clean-up and verification together."""
+
+    def to_document(self) -> dict[str, Any]:
+        """The fields as a JSON object, unset ones left out."""
+        return {k: v for k, v in asdict(self).items() if v is not None}
+
+    @classmethod
+    def from_document(cls, doc: dict[str, Any]) -> SolutionStats:
+        """The statistics in a solution file (other keys are ignored)."""
+        known = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in doc.items() if k in known})
 
 
 def replay_poses(riddle: Riddle, moves: Sequence[Move]) -> list[tuple[Pose, ...]]:
@@ -45,19 +122,26 @@ def replay_poses(riddle: Riddle, moves: Sequence[Move]) -> list[tuple[Pose, ...]
 
 @dataclass(frozen=True)
 class Solution:
-    """A planner's answer: ``status``, the moves (empty unless solved) and statistics."""
+    """An answer: its verdict (``status``), the moves (empty unless solved) and statistics.
+
+    ``stats`` is ``None`` for a solution not made by a planner (written by hand).
+    Truthy iff solved.
+    """
 
     riddle: str
-    status: Status
+    status: Verdict
     moves: tuple[Move, ...] = ()
     poses: tuple[Pose, ...] = ()  # each moved piece's pose after its move
     optimal: bool = False
     metric: str = "moves"
-    stats: dict[str, Any] = field(default_factory=dict)
-    model: str = ""  # for "unsolvable": the move model whose graph was exhausted
+    stats: SolutionStats | None = None
+    model: str = ""  # the move model the planner searched (for "unsolvable": to the end)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "status", Verdict(self.status))
 
     def __bool__(self) -> bool:
-        return self.status == "solved"
+        return self.status is Verdict.SOLVED
 
     @classmethod
     def from_moves(cls, riddle: Riddle, moves: Sequence[Move], **kw: Any) -> Solution:
@@ -88,7 +172,7 @@ class Solution:
             "optimal": self.optimal,
             "metric": self.metric,
             "moves": moves,
-            "stats": self.stats,
+            "stats": {} if self.stats is None else self.stats.to_document(),
         }
         if self.model:
             doc["model"] = self.model
@@ -110,7 +194,7 @@ class Solution:
         if doc.get("format") != SOLUTION_FORMAT:
             err("format", f'must be "{SOLUTION_FORMAT}"')
         status = doc.get("status")
-        if status not in ("solved", "unsolvable", "gave_up"):
+        if status not in tuple(Verdict):
             err("status", "must be solved, unsolvable or gave_up")
         raw_moves = doc.get("moves", [])
         if not isinstance(raw_moves, list):
@@ -146,9 +230,19 @@ class Solution:
             poses=tuple(poses),
             optimal=bool(doc.get("optimal", False)),
             metric=str(doc.get("metric", "moves")),
-            stats=dict(doc.get("stats", {})) if isinstance(doc.get("stats"), dict) else {},
+            stats=_stats(doc.get("stats")),
             model=str(doc.get("model", "")),
         )
+
+
+def _stats(raw: Any) -> SolutionStats | None:
+    """The statistics of a solution file; ``None`` when it has none (or none that fit)."""
+    if not isinstance(raw, dict) or not raw:
+        return None
+    try:
+        return SolutionStats.from_document(raw)
+    except TypeError:  # pragma: no cover - from_document passes known keys only
+        return None
 
 
 def _is_num(v: Any) -> bool:

@@ -8,8 +8,8 @@ and again.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> world = World(load_riddle("thesis/translation"))
+>>> from displace.riddle.io import load
+>>> world = World(load("thesis/translation"))
 >>> scene = world.scene(world.riddle.start_state())
 >>> scene.free_travels(0, [(1, 0), (0, 1)]).round(9).tolist()   # M: to O, to the top
 [4.0, 4.0]
@@ -21,12 +21,12 @@ import math
 from collections import OrderedDict
 from collections.abc import Sequence
 
-from ..geometry.batch import Scene
 from ..geometry.decompose import outside_parts
 from ..geometry.polygon import is_convex
+from ..geometry.scene import Scene
 from ..geometry.shape import Shape
-from ..model.pose import Pose
-from ..model.riddle import Riddle
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
 
 __all__ = ["State", "World"]
 
@@ -62,7 +62,7 @@ class World:
             p = self.riddle.pieces[i]
             turn = (pose.angle - p.angle) % 360.0
             shape = self.start_shapes[i].transformed(
-                math.radians(turn),
+                turn,
                 about=p.anchor,
                 translation=(pose.x - p.anchor[0], pose.y - p.anchor[1]),
             )

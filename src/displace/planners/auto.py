@@ -3,7 +3,7 @@
 Node identity: every piece's pose within the tolerance, with congruent
 interchangeable pieces compared as a set (:class:`~displace.motion.keys.StateKey`).
 
-Moves (:meth:`~displace.motion.model.MoveModel.rich`): slides along each allowed
+Moves (:meth:`~displace.motion.move_model.MoveModel.rich`): slides along each allowed
 axis stop at contact, where the piece's extent lines up with another object's
 edge (so it threads gaps exactly its own width), where a targeted piece lines up
 with its target, where a piece that turns finds room to turn all the way round,
@@ -44,10 +44,10 @@ lattice graph alone, so its answer is the true minimum.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> sol = Auto(load_riddle("thesis/obstacles-8")).solve()
->>> sol.status, sol.stats["planner"]
-('solved', 'auto')
+>>> from displace.riddle.io import load
+>>> sol = Auto(load("thesis/obstacles-8")).solve()
+>>> sol.status, sol.stats.planner, sol.stats.tiers
+(<Verdict.SOLVED: 'solved'>, 'auto', 1)
 """
 
 from __future__ import annotations
@@ -55,13 +55,14 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any
 
-from ..model.riddle import Riddle
-from ..motion.blocks import sliding_block_generator
-from ..motion.generate import MoveGenerator, riddle_lattice
 from ..motion.keys import StateKey
-from ..motion.model import MoveModel
-from ..motion.solution import Solution
+from ..motion.lattice import riddle_lattice
+from ..motion.move_model import MoveModel
+from ..motion.sliding_blocks import sliding_block_generator
+from ..motion.solution import Solution, Verdict
+from ..motion.successors import MoveGenerator
 from ..motion.world import World
+from ..riddle.riddle import Riddle
 from ..search import Budget
 from .base import Graph, Planner
 
@@ -210,12 +211,12 @@ class Auto(Planner):
                 memory_mb=budget.memory_mb,
             )
             sol = self.solve_graph(tier, search=search, heuristic=heuristic, budget=left, **kw)
+            assert sol.stats is not None
             for k in totals:
-                totals[k] += sol.stats[k]
-            capped = sol.status == "gave_up" and own_cap and sol.stats["reason"] == "nodes"
-            if sol.status == "solved" or not (sol.status == "unsolvable" or capped):
+                totals[k] += getattr(sol.stats, k)
+            capped = sol.status is Verdict.GAVE_UP and own_cap and sol.stats.reason == "nodes"
+            if sol.status is Verdict.SOLVED or not (sol.status is Verdict.UNSOLVABLE or capped):
                 break
-        assert sol is not None
-        stats = dict(sol.stats, **totals, tiers=n)
-        stats["seconds"] = round(stats["seconds"], 6)
-        return replace(sol, stats=stats)
+        assert sol is not None and sol.stats is not None
+        totals["seconds"] = round(totals["seconds"], 6)
+        return replace(sol, stats=replace(sol.stats, **totals, tiers=n))

@@ -7,11 +7,11 @@ sets ``name``, ``summary`` and its defaults, and implements :meth:`Planner.build
 
 Examples
 --------
->>> from displace.model.io import load_riddle
+>>> from displace.riddle.io import load
 >>> from displace.planners.registry import get_planner
->>> sol = get_planner("flist")(load_riddle("thesis/translation")).solve()
->>> sol.status, sol.stats["planner"], sol.stats["search"]
-('solved', 'flist', 'astar')
+>>> sol = get_planner("flist")(load("thesis/translation")).solve()
+>>> sol.status, sol.stats.planner, sol.stats.search
+(<Verdict.SOLVED: 'solved'>, 'flist', 'astar')
 """
 
 from __future__ import annotations
@@ -22,19 +22,26 @@ from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass
 from typing import Any, ClassVar
 
-from ..model.riddle import Riddle
-from ..motion.generate import MoveGenerator
 from ..motion.moves import Move
-from ..motion.solution import Solution
+from ..motion.solution import Solution, SolutionStats, Verdict
+from ..motion.successors import MoveGenerator
 from ..motion.world import State
-from ..search import Budget, SearchResult, Status
+from ..riddle.riddle import Riddle
+from ..search import Budget, SearchResult, SearchStatus
 from ..search import get as get_search
 from .heuristics import get_heuristic
 
-__all__ = ["Graph", "Planner"]
+__all__ = ["VERDICTS", "Graph", "Planner"]
 
 #: searches whose solutions are optimal in their metric (with an admissible heuristic for A*)
 _OPTIMAL_SEARCHES = {"bfs", "dijkstra"}
+
+#: how a search's end becomes the answer's verdict: the one place that says so
+VERDICTS = {
+    SearchStatus.SOLVED: Verdict.SOLVED,
+    SearchStatus.EXHAUSTED: Verdict.UNSOLVABLE,
+    SearchStatus.GAVE_UP: Verdict.GAVE_UP,
+}
 
 
 @dataclass(frozen=True)
@@ -156,30 +163,30 @@ class Planner(ABC):
         )
         seconds = time.perf_counter() - t0
         optimal = bool(result.optimal) or (search in _OPTIMAL_SEARCHES and result.solved)
-        stats = {
-            "planner": self.name,
-            "search": search,
-            "heuristic": heuristic,
-            "expanded": result.stats.expanded,
-            "generated": result.stats.generated,
-            "peak_frontier": result.stats.peak_frontier,
-            "distinct": result.stats.distinct,
-            "seconds": round(seconds, 6),
-            "reason": str(result.stats.reason),
-            "node": graph.node,
-        }
+        stats = SolutionStats(
+            planner=self.name,
+            search=search,
+            heuristic=heuristic,
+            expanded=result.stats.expanded,
+            generated=result.stats.generated,
+            peak_frontier=result.stats.peak_frontier,
+            distinct=result.stats.distinct,
+            seconds=round(seconds, 6),
+            reason=str(result.stats.reason),
+            node=graph.node,
+        )
         model = graph.model or graph.generator.model.describe(self.riddle.rotation_step)
-        if result.status == Status.SOLVED:
+        verdict = VERDICTS[result.status]
+        if verdict is Verdict.SOLVED:
             return Solution.from_moves(
                 self.riddle,
                 list(result.moves),
-                status="solved",
+                status=verdict,
                 optimal=optimal,
                 metric=graph.metric,
                 stats=stats,
                 model=model,
             )
-        status = "unsolvable" if result.status == Status.EXHAUSTED else "gave_up"
         return Solution(
-            riddle=self.riddle.name, status=status, metric=graph.metric, stats=stats, model=model
+            riddle=self.riddle.name, status=verdict, metric=graph.metric, stats=stats, model=model
         )

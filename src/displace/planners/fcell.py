@@ -11,8 +11,8 @@ test), cost 0.1 each, A* with the thesis's heuristic.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> r = load_riddle("thesis/obstacles-2")
+>>> from displace.riddle.io import load
+>>> r = load("thesis/obstacles-2")
 >>> planner = FCell(r)
 >>> len(planner.graph.key(r.start_state()))   # one (bits, angle) pair per piece
 3
@@ -24,11 +24,11 @@ from collections.abc import Hashable
 
 import numpy as np
 
-from ..geometry.constructive import edge_lines
-from ..model.riddle import Riddle
-from ..motion.generate import MoveGenerator
-from ..motion.model import MoveModel
+from ..geometry.constructive import edge_lines, side_of_lines
+from ..motion.move_model import MoveModel
+from ..motion.successors import MoveGenerator
 from ..motion.world import State, World
+from ..riddle.riddle import Riddle
 from .base import Graph, Planner
 from .flist import THESIS_STEP_COST
 
@@ -64,9 +64,8 @@ class CellKey:
         for i, pose in enumerate(state):
             pts = [self._wall_p] + [lines[j][0] for j in range(len(state)) if j != i]
             dirs = [self._wall_d] + [lines[j][1] for j in range(len(state)) if j != i]
-            p, d = np.concatenate(pts), np.concatenate(dirs)
-            rel = np.array([pose.x, pose.y]) - p
-            side = d[:, 0] * rel[:, 1] - d[:, 1] * rel[:, 0] > self.eps
+            edges = (np.concatenate(pts), np.concatenate(dirs))
+            side = side_of_lines((pose.x, pose.y), edges, self.eps)
             key.append((np.packbits(side).tobytes(), round(pose.angle % 360.0, 6)))
         return tuple(key)
 

@@ -16,18 +16,18 @@ segments, and geometry is the exact kernel's.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> sol = FList(load_riddle("thesis/counterheuristic")).solve()
->>> sol.status, len(sol.moves) >= 6
+>>> from displace.riddle.io import load
+>>> sol = FList(load("thesis/counterheuristic")).solve()
+>>> str(sol.status), len(sol.moves) >= 6
 ('solved', True)
 """
 
 from __future__ import annotations
 
-from ..model.riddle import Riddle
-from ..motion.generate import MoveGenerator
 from ..motion.keys import StateKey
-from ..motion.model import MoveModel
+from ..motion.move_model import MoveModel
+from ..motion.successors import MoveGenerator
+from ..riddle.riddle import Riddle
 from .base import Graph, Planner
 
 __all__ = ["THESIS_STEP_COST", "FList"]

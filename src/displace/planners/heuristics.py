@@ -1,6 +1,6 @@
 """Heuristics: estimates of the remaining cost from a state to the goal.
 
-Each factory takes a :class:`~displace.motion.generate.MoveGenerator` (the riddle,
+Each factory takes a :class:`~displace.motion.successors.MoveGenerator` (the riddle,
 its kernel view and its targets) and returns ``h(state) -> float``:
 
 * ``zero`` — no estimate (Dijkstra, breadth-first);
@@ -22,9 +22,9 @@ its kernel view and its targets) and returns ``h(state) -> float``:
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> from displace.motion.generate import MoveGenerator
->>> gen = MoveGenerator(load_riddle("thesis/obstacles-2"))
+>>> from displace.riddle.io import load
+>>> from displace.motion.successors import MoveGenerator
+>>> gen = MoveGenerator(load("thesis/obstacles-2"))
 >>> s = gen.riddle.start_state()
 >>> round(HEURISTICS["thesis"](gen)(s), 4)   # the thesis's start distance
 10.198
@@ -40,11 +40,13 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..exceptions import UnknownNameError
 from ..geometry.predicates import point_in_polygon
-from ..model.riddle import Piece, Target
-from ..motion.generate import MoveGenerator, fold_angle
+from ..motion.successors import MoveGenerator
 from ..motion.world import State
-from .legs import LegMap
+from ..riddle.pose import fold_angle
+from ..riddle.riddle import Piece, Target
+from .link_distance import LinkDistanceMap
 
 __all__ = ["HEURISTICS", "Heuristic", "get_heuristic"]
 
@@ -73,11 +75,11 @@ def thesis(gen: MoveGenerator) -> Heuristic:
 
 def straight_line(gen: MoveGenerator) -> Heuristic:
     """Thesis 6.1.2: prefer moving the obstacles on the straight way to the target."""
-    base, way = thesis(gen), gen.way
+    base, corridors = thesis(gen), gen.corridors
     targets = list(gen.targets)
 
     def h(state: State) -> float:
-        return base(state) + sum(len(way.blockers(state, i)[0]) for i in targets)
+        return base(state) + sum(len(corridors.blockers(state, i)[0]) for i in targets)
 
     return h
 
@@ -119,24 +121,24 @@ IDLE_MOVE = 0.75
 class _BlockersHeuristic:
     """Ours: moves still needed by the targeted pieces and by what blocks their way.
 
-    Each way of a targeted piece to its target (:class:`~displace.motion.way.WayCheck`:
+    Each way of a targeted piece to its target (:class:`~displace.motion.corridors.Corridors`:
     the straight one, or for a piece that slides along x and y only the two
     L-shaped ones) costs one move per leg, one per piece in it (two if the walls
     leave it no single slide out of the way) and one more if a wall or the border
     is in it; the estimate takes the cheapest way, and at least the fewest
     axis-parallel legs the walls leave its anchor
-    (:class:`~displace.planners.legs.LegMap`, when walls or a non-convex border
+    (:class:`~displace.planners.link_distance.LinkDistanceMap`, when walls or a non-convex border
     can force detours).  Evaluated incrementally: the search announces the state
     it expands (:meth:`expand`), and a child that differs
     from it in one obstacle only re-checks that obstacle against the ways.  That
     child pays :data:`IDLE_MOVE` when the obstacle is in no way and in the way of
-    no blocker's slide out (:meth:`~displace.motion.generate.MoveGenerator.in_the_way`),
+    no blocker's slide out (:meth:`~displace.motion.successors.MoveGenerator.in_the_way`),
     so that the moves that may help are tried first.
     """
 
     def __init__(self, gen: MoveGenerator) -> None:
         self.gen = gen
-        self.way = gen.way
+        self.corridors = gen.corridors
         self.targets = list(gen.targets.items())
         self.target_ids = set(gen.targets)
         self.scale = 1.0 / (gen.riddle.size * 100.0)
@@ -144,7 +146,7 @@ class _BlockersHeuristic:
         #: walls or a non-convex border can force detours and pin a piece in the way
         self.detours = bool(r.walls) or not gen.world.convex_border
         self.legs = {
-            i: LegMap(r, t.anchor)
+            i: LinkDistanceMap(r, t.anchor)
             for i, t in self.targets
             if self.detours and _slides_on_axes(r.pieces[i])
         }
@@ -177,7 +179,7 @@ class _BlockersHeuristic:
         i, best = part.piece, math.inf
         for n, cost, costs in part.ways:
             new = cost - costs.get(k, 0)
-            if self.way.blocks(state, i, k, n):
+            if self.corridors.blocks(state, i, k, n):
                 new += self._cost_to_clear(state, i, k, n)
             best = min(best, new)
         return part.with_best(best)
@@ -194,7 +196,7 @@ class _BlockersHeuristic:
 
     def _cost_to_clear(self, state: State, i: int, j: int, way: int) -> int:
         """One move for a piece in the way, two for one the walls pin in it (see ``detours``)."""
-        if not self.detours or self.way.slides_out(state, i, j, way):
+        if not self.detours or self.corridors.slides_out(state, i, j, way):
             return 1
         return 2
 
@@ -217,7 +219,7 @@ class _BlockersHeuristic:
         best = math.inf
         candidates = sorted(
             (legs + len(pieces) + (1.0 if walls else 0.0), n, pieces)
-            for n, legs, pieces, walls in self.way.ways(state, i)
+            for n, legs, pieces, walls in self.corridors.ways(state, i)
         )
         for low, n, pieces in candidates:
             if low >= best and not every_way:
@@ -255,7 +257,7 @@ class _Estimate(NamedTuple):
 
 
 def _slides_on_axes(piece: Piece) -> bool:
-    """Whether a piece slides along x and y only, with its anchor on the piece (see LegMap)."""
+    """Whether a piece slides along x and y only, with its anchor on the piece (see LinkDistanceMap)."""
     return (
         piece.can_slide_x
         and piece.can_slide_y
@@ -279,10 +281,10 @@ HEURISTICS: dict[str, Callable[[MoveGenerator], Heuristic]] = {
 
 
 def get_heuristic(name: str) -> Callable[[MoveGenerator], Heuristic]:
-    """The heuristic factory called ``name``; a ValueError lists the valid names."""
+    """The heuristic factory called ``name``; :class:`UnknownNameError` lists the valid names."""
     try:
         return HEURISTICS[name]
     except KeyError:
-        raise ValueError(
+        raise UnknownNameError(
             f"unknown heuristic {name!r}; choose from {', '.join(HEURISTICS)}"
         ) from None

@@ -10,6 +10,7 @@ Examples
 
 from __future__ import annotations
 
+from ..exceptions import UnknownNameError
 from .auto import Auto
 from .base import Planner
 from .fcell import FCell
@@ -22,8 +23,10 @@ PLANNERS: dict[str, type[Planner]] = {p.name: p for p in (Auto, PList, FList, FC
 
 
 def get_planner(name: str) -> type[Planner]:
-    """The planner class called ``name`` (any case); a ValueError lists the valid names."""
+    """The planner class called ``name`` (any case); :class:`UnknownNameError` lists the valid names."""
     try:
         return PLANNERS[name.lower()]
     except KeyError:
-        raise ValueError(f"unknown planner {name!r}; choose from {', '.join(PLANNERS)}") from None
+        raise UnknownNameError(
+            f"unknown planner {name!r}; choose from {', '.join(PLANNERS)}"
+        ) from None

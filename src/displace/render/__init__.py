@@ -1,5 +1,7 @@
-"""Layer 7, pictures: riddles (and, later, solutions) as SVG and PNG.
+"""Layer 7, pictures: riddles and solutions as SVG, PNG, PDF, GIF and MP4.
 
-Renderers are imported lazily by the commands that use them; the PNG renderer needs
-Pillow (the ``render`` extra).
+A :class:`~.drawing.Drawing` (what to draw, format-free) is made by
+:mod:`.drawing`, :mod:`.picture` and :mod:`.diagrams`; :func:`.output.write_picture`
+writes it by file suffix, :mod:`.animate` writes animations.  Renderers are
+imported lazily; PNG, GIF and PDF need the ``render`` extra.
 """

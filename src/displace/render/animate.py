@@ -18,9 +18,9 @@ progress bar along the bottom.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
+>>> from displace.riddle.io import load
 >>> from displace.motion.moves import Move
->>> r = load_riddle("thesis/translation")
+>>> r = load("thesis/translation")
 >>> plan = frame_plan(r, [Move.parse("O +y 2"), Move.parse("M +x 10")], frames_per_move=4)
 >>> len(plan), plan[0].move, plan[-1].move, plan[-1].state[0]
 (9, 0, 2, Pose(x=12.5, y=5.0, angle=0.0))
@@ -35,17 +35,17 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
-from ..model.pose import Pose
-from ..model.riddle import Riddle
+from ..exceptions import FFmpegError, FFmpegNotFound, UnknownNameError
 from ..motion.moves import Move
 from ..motion.solution import Solution, replay_poses
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
+from .drawing import resolve_palette, riddle_drawing
 from .palette import Palette, hex_to_rgb
 from .picture import between, ease
-from .png import _pil, scene_image
-from .scene import resolve_palette, riddle_scene
+from .png import _pil, drawing_image
 
 __all__ = [
-    "FFmpegNotFound",
     "Frame",
     "animation_frames",
     "frame_plan",
@@ -56,10 +56,6 @@ __all__ = [
 ]
 
 FOOTER = 26  # pixels of the band with the move counter and text
-
-
-class FFmpegNotFound(RuntimeError):
-    """MP4 output needs the ``ffmpeg`` program on the PATH."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -109,10 +105,10 @@ def animation_frames(
     frame_ms = max(10, round(1000 / fps))
     images, durations = [], []
     total = len(plan)
-    bounds = riddle_scene(riddle, palette=pal).bounds  # fixed, so the picture never jumps
+    bounds = riddle_drawing(riddle, palette=pal).bounds  # fixed, so the picture never jumps
     for idx, fr in enumerate(plan):
-        scene = replace(riddle_scene(riddle, fr.state, palette=pal), bounds=bounds)
-        img = scene_image(scene, width=width, footer=FOOTER)
+        drawing = replace(riddle_drawing(riddle, fr.state, palette=pal), bounds=bounds)
+        img = drawing_image(drawing, width=width, footer=FOOTER)
         draw = ImageDraw.Draw(img)
         top = img.height - FOOTER
         if fr.move == 0:
@@ -174,7 +170,7 @@ def write_mp4(path: str | Path, images: Sequence[Any], *, fps: float, hold: floa
         proc.stdin.close()
     err = proc.stderr.read().decode(errors="replace") if proc.stderr else ""
     if proc.wait() != 0:
-        raise RuntimeError(f"ffmpeg failed: {err.strip()}")
+        raise FFmpegError(f"ffmpeg failed: {err.strip()}")
 
 
 def write_animation(
@@ -191,7 +187,7 @@ def write_animation(
     """Write a ``.gif`` or ``.mp4`` animation of the solution; returns the number of frames."""
     suffix = Path(path).suffix.lower()
     if suffix not in (".gif", ".mp4"):
-        raise ValueError(f"{path}: an animation is a .gif or .mp4 file")
+        raise UnknownNameError(f"{path}: an animation is a .gif or .mp4 file")
     if suffix == ".mp4" and shutil.which("ffmpeg") is None:
         write_mp4(path, [None], fps=fps)  # raises FFmpegNotFound before any drawing
     images, durations = animation_frames(

@@ -1,24 +1,24 @@
 """The thesis's diagrams: cells of extended edges, C-obstacles with ghost planes, and searches.
 
-* :func:`cells_scene` (Figure 3.1): for one piece, the lines extending every edge of
+* :func:`cells_drawing` (Figure 3.1): for one piece, the lines extending every edge of
   the other pieces and the walls, clipped to the border; the cells they cut the box
   into are numbered in reading order, and the cell holding the piece's anchor is
   shaded.  These are the cells of fCell's node identity
   (:class:`~displace.planners.fcell.CellKey`).
-* :func:`cobstacle_scene` (Figures 2.x, 5.6): the C-obstacle of one piece against
+* :func:`cobstacle_drawing` (Figures 2.x, 5.6): the C-obstacle of one piece against
   every other piece — Minkowski sums of their convex parts with the moving piece
-  reflected about its anchor (:class:`~displace.planners.plist.CObstacles`), dashed
+  reflected about its anchor (:class:`~displace.planners.cobstacles.CObstacles`), dashed
   in the other piece's colour — the boundary of the free space left by the walls and
   the border, and (dotted) the C-obstacles' extended edges: pList's ghost planes.
-* :func:`search_scene`: the anchor of the main piece in every state a search
+* :func:`search_drawing`: the anchor of the main piece in every state a search
   expanded, coloured by expansion order or f-value, with the final path on top;
   :func:`record_search` runs a planner and collects those expansions.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> scene = cells_scene(load_riddle("thesis/obstacles-2"))
->>> scene.caption
+>>> from displace.riddle.io import load
+>>> drawing = cells_drawing(load("thesis/obstacles-2"))
+>>> drawing.caption
 'cells for M: 15 cells of 6 extended edges; M is in cell 10'
 """
 
@@ -33,16 +33,17 @@ import shapely
 from shapely.geometry import LineString, Polygon
 from shapely.ops import polygonize, unary_union
 
+from ..exceptions import UnknownNameError, UnsupportedRiddleError
 from ..geometry.constructive import edge_lines
-from ..model.pose import Pose
-from ..model.riddle import Riddle
 from ..motion.solution import Solution, replay_poses
 from ..motion.world import World
-from ..planners.plist import CObstacles
+from ..planners.cobstacles import CObstacles
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
+from .drawing import Drawing, Item, extend, piece_colour, resolve_palette, riddle_drawing
 from .palette import Palette
-from .scene import Item, Scene, extend, piece_colour, resolve_palette, riddle_scene
 
-__all__ = ["cells", "cells_scene", "cobstacle_scene", "colormap", "record_search", "search_scene"]
+__all__ = ["cells", "cells_drawing", "cobstacle_drawing", "colormap", "record_search", "search_drawing"]
 
 Point = tuple[float, float]
 
@@ -67,7 +68,7 @@ def colormap(v: float, stops: Sequence[str] = _VIRIDIS) -> str:
 def _piece_index(riddle: Riddle, piece: str | None) -> int:
     if piece is None:
         if riddle.main is None:
-            raise ValueError(f"riddle {riddle.name!r} has no main piece; name a piece")
+            raise UnsupportedRiddleError(f"riddle {riddle.name!r} has no main piece; name a piece")
         return riddle.index(riddle.main.id)
     return riddle.index(piece)
 
@@ -127,14 +128,14 @@ def cells(
     return faces, segments, home
 
 
-def cells_scene(
+def cells_drawing(
     riddle: Riddle,
     state: Sequence[Pose] | None = None,
     piece: str | None = None,
     *,
     palette: str | Palette = "thesis",
     numbers: bool = True,
-) -> Scene:
+) -> Drawing:
     """Figure 3.1: the extended edges of the other objects and the numbered cells for ``piece``."""
     pal = resolve_palette(palette)
     state = tuple(state) if state is not None else riddle.start_state()
@@ -170,7 +171,7 @@ def cells_scene(
     where = f"{pid} is in cell {home + 1}" if home is not None else f"{pid} is on a cell border"
     n_distinct = len({(round(x, 9), round(y, 9)) for x, y in _distinct(world, state, i)})
     caption = f"cells for {pid}: {len(faces)} cells of {n_distinct} extended edges; {where}"
-    base = riddle_scene(riddle, state, palette=pal)
+    base = riddle_drawing(riddle, state, palette=pal)
     return extend(base, [*lines, *labels], before=under, caption=caption)
 
 
@@ -184,14 +185,14 @@ def _distinct(world: World, state: Sequence[Pose], i: int) -> list[Point]:
     return out
 
 
-def cobstacle_scene(
+def cobstacle_drawing(
     riddle: Riddle,
     state: Sequence[Pose] | None = None,
     piece: str | None = None,
     *,
     palette: str | Palette = "thesis",
     planes: bool = True,
-) -> Scene:
+) -> Drawing:
     """The C-obstacles of ``piece`` (default: the main piece) against all other objects."""
     pal = resolve_palette(palette)
     state = tuple(state) if state is not None else riddle.start_state()
@@ -231,7 +232,7 @@ def cobstacle_scene(
     caption = f"C-obstacles for {pid} at {state[i].angle:g}°: dashed, Minkowski sums" + (
         "; dotted, their extended edges (ghost planes)" if planes else ""
     )
-    base = riddle_scene(riddle, state, palette=pal)
+    base = riddle_drawing(riddle, state, palette=pal)
     return extend(base, before=[*dotted, *regions], caption=caption)
 
 
@@ -250,7 +251,7 @@ def record_search(
     return sol, seen
 
 
-def search_scene(
+def search_drawing(
     riddle: Riddle,
     expansions: Sequence[tuple[Sequence[Pose], float, float]],
     solution: Solution | None = None,
@@ -258,14 +259,14 @@ def search_scene(
     piece: str | None = None,
     colour_by: str = "order",
     palette: str | Palette = "thesis",
-) -> Scene:
+) -> Drawing:
     """The expanded states' anchors of ``piece`` (default: main), coloured; the final path on top.
 
     ``colour_by`` is ``order`` (first expanded dark purple, last yellow) or ``f``
     (g + h, lowest dark purple).
     """
     if colour_by not in ("order", "f"):
-        raise ValueError("colour_by is 'order' or 'f'")
+        raise UnknownNameError("colour_by is 'order' or 'f'")
     pal = resolve_palette(palette)
     i = _piece_index(riddle, piece)
     pid = riddle.pieces[i].id
@@ -290,5 +291,5 @@ def search_scene(
         path.append(Item("line", tuple(line), pal.target, width=2.5))
         path += [Item("dot", (p,), pal.target, size=3.0) for p in line]
     caption = f"{len(pts)} expanded states, {pid}'s anchor coloured by {legend}"
-    base = riddle_scene(riddle, palette=pal, labels=True)
+    base = riddle_drawing(riddle, palette=pal, labels=True)
     return extend(base, [*dots, *path], caption=caption)

@@ -1,4 +1,4 @@
-"""PDF (vector) pictures of scenes with matplotlib (the ``render`` extra).
+"""PDF (vector) pictures of drawings with matplotlib (the ``render`` extra).
 
 The page is ``width`` pixels at 100 dpi; line widths and font sizes match the PNG and SVG.
 """
@@ -8,10 +8,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .png import CAPTION_HEIGHT, RendererNotAvailable
-from .scene import POLYGON_KINDS, Scene
+from ..exceptions import RendererNotAvailable
+from .drawing import POLYGON_KINDS, Drawing
+from .png import CAPTION_HEIGHT
 
-__all__ = ["scene_pdf"]
+__all__ = ["drawing_pdf"]
 
 _DPI = 100.0
 
@@ -26,17 +27,17 @@ def _mpl() -> Any:
     return Figure
 
 
-def scene_pdf(scene: Scene, path: str | Path, *, width: int = 800) -> None:
-    """Write ``scene`` as a one-page PDF."""
+def drawing_pdf(drawing: Drawing, path: str | Path, *, width: int = 800) -> None:
+    """Write ``drawing`` as a one-page PDF."""
     Figure = _mpl()
-    x0, y0, x1, y1 = scene.bounds
+    x0, y0, x1, y1 = drawing.bounds
     margin = 0.06 * max(x1 - x0, y1 - y0)
     x0, y0, x1, y1 = x0 - margin, y0 - margin, x1 + margin, y1 + margin
     scale = width / (x1 - x0)  # pixels per world unit
     height = max(1, round((y1 - y0) * scale))
-    band = CAPTION_HEIGHT if scene.caption else 0
+    band = CAPTION_HEIGHT if drawing.caption else 0
     fig = Figure(figsize=(width / _DPI, (height + band) / _DPI), dpi=_DPI)
-    fig.patch.set_facecolor(scene.palette.background)
+    fig.patch.set_facecolor(drawing.palette.background)
     ax = fig.add_axes((0, band / (height + band), 1, height / (height + band)))
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
@@ -56,11 +57,11 @@ def scene_pdf(scene: Scene, path: str | Path, *, width: int = 800) -> None:
     from matplotlib.colors import to_rgba
     from matplotlib.patches import Circle, Polygon
 
-    for z, item in enumerate(scene.items):
+    for z, item in enumerate(drawing.items):
         if item.kind in POLYGON_KINDS:
             op = item.opacity
             if op is None:
-                op = 1.0 if item.kind == "wall" else scene.palette.fill_opacity
+                op = 1.0 if item.kind == "wall" else drawing.palette.fill_opacity
             face = to_rgba(item.fill, op) if item.fill else "none"
             st = style(item)
             ax.add_patch(
@@ -120,8 +121,8 @@ def scene_pdf(scene: Scene, path: str | Path, *, width: int = 800) -> None:
                 x, y, item.text, color=item.stroke, fontsize=item.size * pt, ha="center",
                 va="center", bbox=box, zorder=z,
             )  # fmt: skip
-    if scene.caption:
+    if drawing.caption:
         fig.text(
-            8 / width, band / 2 / (height + band), scene.caption, fontsize=13 * pt, va="center"
+            8 / width, band / 2 / (height + band), drawing.caption, fontsize=13 * pt, va="center"
         )
     fig.savefig(path, format="pdf", facecolor=fig.get_facecolor())

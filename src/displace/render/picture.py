@@ -1,15 +1,15 @@
 """A solution as one picture, and the in-between states that animations show.
 
-:func:`solution_scene` draws the riddle at its start with, for every move, a faint
+:func:`solution_drawing` draws the riddle at its start with, for every move, a faint
 ghost of the moved piece at its new pose, each piece's anchor trajectory and the
 move numbers.  :func:`between` is the state part-way through a move: slides move
 the anchor along the vector, rotations turn the piece about its anchor.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
+>>> from displace.riddle.io import load
 >>> from displace.motion.moves import Move
->>> r = load_riddle("thesis/translation")
+>>> r = load("thesis/translation")
 >>> start = r.start_state()
 >>> between(r, start, Move.parse("M +x 10"), 0.5)[0]
 Pose(x=7.5, y=5.0, angle=0.0)
@@ -22,14 +22,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from ..model.pose import Pose
-from ..model.riddle import Riddle
 from ..motion.moves import Move, Rotate, Translate
 from ..motion.solution import Solution, replay_poses
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
+from .drawing import Drawing, Item, extend, piece_colour, resolve_palette, riddle_drawing
 from .palette import Palette
-from .scene import Item, Scene, extend, piece_colour, resolve_palette, riddle_scene
 
-__all__ = ["between", "ease", "solution_scene", "trajectory"]
+__all__ = ["between", "ease", "solution_drawing", "trajectory"]
 
 
 def ease(t: float) -> float:
@@ -63,19 +63,19 @@ def trajectory(riddle: Riddle, moves: Sequence[Move]) -> dict[str, list[tuple[fl
     return out
 
 
-def solution_scene(
+def solution_drawing(
     riddle: Riddle,
     solution: Solution | Sequence[Move],
     *,
     palette: str | Palette = "thesis",
     ghosts: bool = True,
     numbers: bool = True,
-) -> Scene:
+) -> Drawing:
     """The riddle at its start, with ghosts of every move's new pose, trajectories and move numbers."""
     pal = resolve_palette(palette)
     moves = list(solution.moves if isinstance(solution, Solution) else solution)
     states = replay_poses(riddle, moves)
-    base = riddle_scene(riddle, palette=pal)
+    base = riddle_drawing(riddle, palette=pal)
     ghost_items: list[Item] = []
     path_items: list[Item] = []
     number_items: list[Item] = []

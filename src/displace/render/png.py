@@ -1,12 +1,12 @@
 """PNG pictures with Pillow (the ``render`` extra).
 
-Drawn at twice the size and scaled down, for smooth edges.  A scene's caption is
+Drawn at twice the size and scaled down, for smooth edges.  A drawing's caption is
 written in a band under the picture.
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> img = riddle_image(load_riddle("thesis/translation"), width=300)
+>>> from displace.riddle.io import load
+>>> img = riddle_image(load("thesis/translation"), width=300)
 >>> img.size
 (300, 211)
 """
@@ -18,16 +18,16 @@ import math
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from ..model.pose import Pose
-from ..model.riddle import Riddle
+from ..exceptions import RendererNotAvailable
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
+from .drawing import POLYGON_KINDS, Drawing, Item, riddle_drawing
 from .palette import hex_to_rgb
-from .scene import POLYGON_KINDS, Item, Scene, riddle_scene
 
 __all__ = [
     "CAPTION_HEIGHT",
-    "RendererNotAvailable",
+    "drawing_image",
     "riddle_image",
-    "scene_image",
     "world_to_pixel",
 ]
 
@@ -35,10 +35,6 @@ _SS = 2  # supersampling factor
 CAPTION_HEIGHT = 22  # pixels of the caption band under the picture
 
 PixelMap = Callable[[tuple[float, float]], tuple[float, float]]
-
-
-class RendererNotAvailable(ImportError):
-    """Pillow is needed for PNG output: ``pip install 'displace[render]'``."""
 
 
 def _pil() -> Any:
@@ -59,15 +55,15 @@ def riddle_image(
     width: int = 800,
 ) -> Any:
     """The riddle at ``state`` (default: start) as a Pillow RGB image."""
-    return scene_image(riddle_scene(riddle, state, palette=palette), width=width)
+    return drawing_image(riddle_drawing(riddle, state, palette=palette), width=width)
 
 
-def world_to_pixel(scene: Scene, width: int) -> tuple[PixelMap, int]:
+def world_to_pixel(drawing: Drawing, width: int) -> tuple[PixelMap, int]:
     """A function mapping world points to pixel coordinates, and the picture's height.
 
     The height is that of the drawing; a caption band (if any) comes below it.
     """
-    x0, y0, x1, y1 = scene.bounds
+    x0, y0, x1, y1 = drawing.bounds
     margin = 0.06 * max(x1 - x0, y1 - y0)
     x0, y0, x1, y1 = x0 - margin, y0 - margin, x1 + margin, y1 + margin
     scale = width / (x1 - x0)
@@ -79,17 +75,17 @@ def world_to_pixel(scene: Scene, width: int) -> tuple[PixelMap, int]:
     return to_px, height
 
 
-def scene_image(scene: Scene, *, width: int = 800, footer: int = 0) -> Any:
-    """Any scene as a Pillow RGB image ``width`` pixels wide.
+def drawing_image(drawing: Drawing, *, width: int = 800, footer: int = 0) -> Any:
+    """Any drawing as a Pillow RGB image ``width`` pixels wide.
 
     ``footer`` adds that many blank pixels under the drawing (and its caption), for
     the caller to write into.
     """
     Image, ImageDraw = _pil()
-    to_px, height = world_to_pixel(scene, width)
-    band = CAPTION_HEIGHT if scene.caption else 0
+    to_px, height = world_to_pixel(drawing, width)
+    band = CAPTION_HEIGHT if drawing.caption else 0
     full = height + band + footer
-    bg = hex_to_rgb(scene.palette.background)
+    bg = hex_to_rgb(drawing.palette.background)
     big = Image.new("RGB", (width * _SS, height * _SS), bg)
     layer = Image.new("RGBA", big.size, (0, 0, 0, 0))
     draw = ImageDraw.Draw(layer)
@@ -101,8 +97,8 @@ def scene_image(scene: Scene, *, width: int = 800, footer: int = 0) -> Any:
     # a translucent fill overlapping one already in the layer starts a new layer, so
     # that overlapping fills blend instead of replacing each other
     boxes: list[tuple[float, float, float, float]] = []
-    for item in scene.items:
-        if _translucent(item, scene):
+    for item in drawing.items:
+        if _translucent(item, drawing):
             xs, ys = zip(*(px(p) for p in item.points), strict=True)
             box = (min(xs), min(ys), max(xs), max(ys))
             if any(_meet(box, b) for b in boxes):
@@ -111,7 +107,7 @@ def scene_image(scene: Scene, *, width: int = 800, footer: int = 0) -> Any:
                 draw = ImageDraw.Draw(layer)
                 boxes = []
             boxes.append(box)
-        _draw(draw, item, px, scene)
+        _draw(draw, item, px, drawing)
     big.paste(layer, (0, 0), layer)
     small = big.resize((width, height), Image.LANCZOS)
     if not band and not footer:
@@ -120,7 +116,7 @@ def scene_image(scene: Scene, *, width: int = 800, footer: int = 0) -> Any:
     out.paste(small, (0, 0))
     if band:
         d = ImageDraw.Draw(out)
-        d.text((8, height + band / 2), scene.caption, fill=(0, 0, 0), anchor="lm", font_size=13)
+        d.text((8, height + band / 2), drawing.caption, fill=(0, 0, 0), anchor="lm", font_size=13)
     return out
 
 
@@ -128,17 +124,17 @@ def _meet(a: tuple, b: tuple) -> bool:
     return a[0] <= b[2] + 4 and b[0] <= a[2] + 4 and a[1] <= b[3] + 4 and b[1] <= a[3] + 4
 
 
-def _translucent(item: Item, scene: Scene) -> bool:
+def _translucent(item: Item, drawing: Drawing) -> bool:
     return item.kind in POLYGON_KINDS and item.fill is not None and item.kind != "wall"
 
 
-def _alpha(item: Item, scene: Scene) -> int:
+def _alpha(item: Item, drawing: Drawing) -> int:
     if item.opacity is not None:
         return round(255 * item.opacity)
-    return 255 if item.kind == "wall" else round(255 * scene.palette.fill_opacity)
+    return 255 if item.kind == "wall" else round(255 * drawing.palette.fill_opacity)
 
 
-def _draw(draw: Any, item: Item, px: Callable, scene: Scene) -> None:
+def _draw(draw: Any, item: Item, px: Callable, drawing: Drawing) -> None:
     rgb = hex_to_rgb(item.stroke)
     sa = round(255 * item.stroke_opacity)
     lw = max(1, round(item.width * _SS))
@@ -175,7 +171,7 @@ def _draw(draw: Any, item: Item, px: Callable, scene: Scene) -> None:
     else:
         pts = [px(p) for p in item.points]
         if item.fill is not None:
-            draw.polygon(pts, fill=(*hex_to_rgb(item.fill), _alpha(item, scene)))
+            draw.polygon(pts, fill=(*hex_to_rgb(item.fill), _alpha(item, drawing)))
         _polyline(draw, [*pts, pts[0]], (*rgb, sa), lw, item)
 
 

@@ -2,14 +2,14 @@
 
 Examples
 --------
->>> from displace.model.io import load_riddle
->>> svg = riddle_svg(load_riddle("thesis/translation"))
+>>> from displace.riddle.io import load
+>>> svg = riddle_svg(load("thesis/translation"))
 >>> svg.startswith("<svg") and "#1a9e1a" in svg
 True
 
 In Jupyter, :func:`register_notebook_reprs` makes riddles (and solutions of bundled
 riddles) display themselves as SVG; :class:`Picture` wraps any riddle, state or
-solution for display.  (The riddle model may not import the renderer — it is an
+solution for display.  (The riddle layer may not import the renderer — it is an
 earlier layer, and the layer test reads function-level imports too — so the
 renderer attaches the display method instead.)
 """
@@ -20,11 +20,11 @@ from collections.abc import Sequence
 from typing import Any
 from xml.sax.saxutils import escape
 
-from ..model.pose import Pose
-from ..model.riddle import Riddle
-from .scene import POLYGON_KINDS, Item, Scene, riddle_scene
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle
+from .drawing import POLYGON_KINDS, Drawing, Item, riddle_drawing
 
-__all__ = ["Picture", "register_notebook_reprs", "riddle_svg", "scene_svg"]
+__all__ = ["Picture", "drawing_svg", "register_notebook_reprs", "riddle_svg"]
 
 _CAPTION = 22  # pixels of the caption band
 
@@ -37,34 +37,34 @@ def riddle_svg(
     width: int = 800,
 ) -> str:
     """The riddle at ``state`` (default: start) as an SVG document."""
-    return scene_svg(riddle_scene(riddle, state, palette=palette), width=width)
+    return drawing_svg(riddle_drawing(riddle, state, palette=palette), width=width)
 
 
-def scene_svg(scene: Scene, *, width: int = 800) -> str:
-    """Any scene as an SVG document ``width`` pixels wide."""
-    x0, y0, x1, y1 = scene.bounds
+def drawing_svg(drawing: Drawing, *, width: int = 800) -> str:
+    """Any drawing as an SVG document ``width`` pixels wide."""
+    x0, y0, x1, y1 = drawing.bounds
     margin = 0.06 * max(x1 - x0, y1 - y0)
     x0, y0, x1, y1 = x0 - margin, y0 - margin, x1 + margin, y1 + margin
     w, h = x1 - x0, y1 - y0
     unit = w / width  # world units per pixel
-    band = _CAPTION * unit if scene.caption else 0.0
-    height = max(1, round(width * h / w)) + (_CAPTION if scene.caption else 0)
+    band = _CAPTION * unit if drawing.caption else 0.0
+    height = max(1, round(width * h / w)) + (_CAPTION if drawing.caption else 0)
     out = [
         f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
         f'viewBox="{_n(x0)} {_n(-y1)} {_n(w)} {_n(h + band)}">',
         f'<rect x="{_n(x0)}" y="{_n(-y1)}" width="{_n(w)}" height="{_n(h + band)}" '
-        f'fill="{scene.palette.background}"/>',
+        f'fill="{drawing.palette.background}"/>',
         '<g transform="scale(1,-1)">',
     ]
-    for item in scene.items:
-        out.append(_item(item, unit, scene.palette.fill_opacity))
+    for item in drawing.items:
+        out.append(_item(item, unit, drawing.palette.fill_opacity))
     out.append("</g>")
-    out += [_text(i, unit) for i in scene.items if i.kind in ("label", "text")]
-    if scene.caption:
+    out += [_text(i, unit) for i in drawing.items if i.kind in ("label", "text")]
+    if drawing.caption:
         out.append(
             f'<text class="caption" x="{_n(x0 + 8 * unit)}" y="{_n(-y0 + band - 7 * unit)}" '
             f'font-family="sans-serif" font-size="{_n(13 * unit)}" fill="#000000">'
-            f"{escape(scene.caption)}</text>"
+            f"{escape(drawing.caption)}</text>"
         )
     out.append("</svg>")
     return "\n".join(s for s in out if s) + "\n"
@@ -148,8 +148,8 @@ def _text(item: Item, unit: float) -> str:
 class Picture:
     """A riddle (at a state, or with a solution) that Jupyter displays as SVG.
 
-    >>> from displace.model.io import load_riddle
-    >>> Picture(load_riddle("thesis/rotation"))._repr_svg_().startswith("<svg")
+    >>> from displace.riddle.io import load
+    >>> Picture(load("thesis/rotation"))._repr_svg_().startswith("<svg")
     True
     """
 
@@ -167,12 +167,12 @@ class Picture:
 
     def _repr_svg_(self) -> str:
         if self.solution is not None and self.solution.moves:
-            from .picture import solution_scene
+            from .picture import solution_drawing
 
-            scene = solution_scene(self.riddle, self.solution, palette=self.palette)
+            drawing = solution_drawing(self.riddle, self.solution, palette=self.palette)
         else:
-            scene = riddle_scene(self.riddle, self.state, palette=self.palette)
-        return scene_svg(scene, width=self.width)
+            drawing = riddle_drawing(self.riddle, self.state, palette=self.palette)
+        return drawing_svg(drawing, width=self.width)
 
 
 def register_notebook_reprs() -> None:
@@ -187,12 +187,12 @@ def register_notebook_reprs() -> None:
         return Picture(self)._repr_svg_()
 
     def solution_repr(self: Solution) -> str | None:
-        from ..model.io import bundled_names, load_riddle
+        from ..riddle.io import bundled_names, load
 
         names = [n for n in bundled_names() if n == self.riddle or n.endswith("/" + self.riddle)]
         if len(names) != 1:
             return None
-        riddle = load_riddle(names[0])
+        riddle = load(names[0])
         return Picture(riddle, self)._repr_svg_()
 
     Riddle._repr_svg_ = riddle_repr  # type: ignore[attr-defined]

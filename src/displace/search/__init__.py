@@ -1,6 +1,7 @@
-"""Generic search over implicit graphs: no geometry, no riddles.
+"""Layer 4, search: generic search over implicit graphs; no geometry, no riddles.
 
-A problem is a start state and callables (see :mod:`displace.search.problem`);
+A search runs on an implicit graph: a start state and callables (see
+:mod:`displace.search.interface`);
 every algorithm returns a :class:`SearchResult`.
 
 Examples
@@ -17,7 +18,7 @@ Examples
 from displace.search.bestfirst import astar, dijkstra, greedy, weighted_astar
 from displace.search.bfs import bfs
 from displace.search.budget import Budget, CancelFlag, Limits
-from displace.search.problem import (
+from displace.search.interface import (
     Heuristic,
     IsGoal,
     KeyFn,
@@ -30,7 +31,7 @@ from displace.search.problem import (
 )
 from displace.search.realtime import lrta_star, rta_star
 from displace.search.registry import ALGORITHMS, get
-from displace.search.result import Reason, SearchResult, Stats, Status, Step
+from displace.search.result import Reason, SearchResult, SearchStatus, Stats, Step
 
 __all__ = [
     "ALGORITHMS",
@@ -45,8 +46,8 @@ __all__ = [
     "Reason",
     "SearchFunction",
     "SearchResult",
+    "SearchStatus",
     "Stats",
-    "Status",
     "Step",
     "Successors",
     "astar",

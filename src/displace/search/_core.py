@@ -20,7 +20,7 @@ from itertools import count
 from typing import Any
 
 from displace.search.budget import Budget, CancelFlag, Limits
-from displace.search.problem import (
+from displace.search.interface import (
     Heuristic,
     IsGoal,
     KeyFn,
@@ -29,7 +29,7 @@ from displace.search.problem import (
     Successors,
     identity,
 )
-from displace.search.result import Reason, SearchResult, Status, Step, Tally
+from displace.search.result import Reason, SearchResult, SearchStatus, Step, Tally
 
 __all__ = ["Node", "best_first", "finish", "path_of"]
 
@@ -82,7 +82,7 @@ def path_of(node: Node) -> tuple[Step, ...]:
 
 def finish(
     start: Any,
-    status: Status,
+    status: SearchStatus,
     reason: str,
     tally: Tally,
     limits: Limits,
@@ -94,9 +94,9 @@ def finish(
 
     Examples
     --------
-    >>> r = finish("a", Status.EXHAUSTED, Reason.EXHAUSTED, Tally(), Limits())
+    >>> r = finish("a", SearchStatus.EXHAUSTED, Reason.EXHAUSTED, Tally(), Limits())
     >>> r.status, r.path, r.cost, r.stats.reason
-    (<Status.EXHAUSTED: 'exhausted'>, (), None, 'exhausted')
+    (<SearchStatus.EXHAUSTED: 'exhausted'>, (), None, 'exhausted')
     """
     stats = tally.snapshot(limits.elapsed, reason)
     if goal is None:
@@ -144,7 +144,7 @@ def best_first(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 5)])
     >>> r = best_first("a", succ, lambda s: s == "c", priority=lambda g, h: g,
     ...                heuristic=None, key=None, budget=None, cancel=None, progress=None,
@@ -175,12 +175,12 @@ def best_first(
             if is_goal(node.state):
                 tally.distinct = len(closed)
                 return finish(
-                    start, Status.SOLVED, Reason.GOAL, tally, limits, goal=node, optimal=optimal
+                    start, SearchStatus.SOLVED, Reason.GOAL, tally, limits, goal=node, optimal=optimal
                 )
             stop = limits.poll(tally)
             if stop is not None:
                 tally.distinct = len(closed)
-                return finish(start, Status.GAVE_UP, stop, tally, limits)
+                return finish(start, SearchStatus.GAVE_UP, stop, tally, limits)
             closed.add(k)
             tally.expanded += 1
             if on_expand is not None:
@@ -202,6 +202,6 @@ def best_first(
                 tally.peak_frontier = len(heap)
     except KeyboardInterrupt:
         tally.distinct = len(closed)
-        return finish(start, Status.GAVE_UP, Reason.INTERRUPTED, tally, limits)
+        return finish(start, SearchStatus.GAVE_UP, Reason.INTERRUPTED, tally, limits)
     tally.distinct = len(closed)
-    return finish(start, Status.EXHAUSTED, Reason.EXHAUSTED, tally, limits)
+    return finish(start, SearchStatus.EXHAUSTED, Reason.EXHAUSTED, tally, limits)

@@ -12,7 +12,7 @@ from typing import Any
 
 from displace.search._core import best_first
 from displace.search.budget import Budget, CancelFlag
-from displace.search.problem import Heuristic, IsGoal, KeyFn, OnExpand, Progress, Successors
+from displace.search.interface import Heuristic, IsGoal, KeyFn, OnExpand, Progress, Successors
 from displace.search.result import SearchResult
 
 __all__ = ["astar", "dijkstra", "greedy", "weighted_astar"]
@@ -37,7 +37,7 @@ def dijkstra(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 3)])
     >>> r = dijkstra("a", succ, lambda s: s == "c")
     >>> r.states, r.cost, r.optimal
@@ -82,7 +82,7 @@ def astar(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 3)])
     >>> h = {"a": 2, "b": 1, "c": 0}.get
     >>> r = astar("a", succ, lambda s: s == "c", heuristic=h, admissible=True)
@@ -137,7 +137,7 @@ def weighted_astar(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 3)])
     >>> r = weighted_astar("a", succ, lambda s: s == "c", heuristic=lambda s: 0, weight=3)
     >>> r.cost, r.optimal
@@ -182,7 +182,7 @@ def greedy(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 3)])
     >>> r = greedy("a", succ, lambda s: s == "c", heuristic={"a": 2, "b": 1, "c": 0}.get)
     >>> r.cost, r.optimal

@@ -9,7 +9,7 @@ from typing import Any
 
 from displace.search._core import Node, check_cost, finish
 from displace.search.budget import Budget, CancelFlag
-from displace.search.problem import (
+from displace.search.interface import (
     Heuristic,
     IsGoal,
     KeyFn,
@@ -18,7 +18,7 @@ from displace.search.problem import (
     Successors,
     identity,
 )
-from displace.search.result import Reason, SearchResult, Status, Tally
+from displace.search.result import Reason, SearchResult, SearchStatus, Tally
 
 __all__ = ["bfs"]
 
@@ -44,7 +44,7 @@ def bfs(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 5)])
     >>> r = bfs("a", succ, lambda s: s == "c")
     >>> r.states, r.cost, r.optimal
@@ -59,14 +59,14 @@ def bfs(
         root = Node(start, 0.0, h0)
         seen.add(key_of(start))
         if is_goal(start):
-            return finish(start, Status.SOLVED, Reason.GOAL, tally, limits, goal=root, optimal=True)
+            return finish(start, SearchStatus.SOLVED, Reason.GOAL, tally, limits, goal=root, optimal=True)
         queue = deque([root] if h0 < math.inf else [])
         tally.peak_frontier = len(queue)
         while queue:
             stop = limits.poll(tally)
             if stop is not None:
                 tally.distinct = tally.expanded
-                return finish(start, Status.GAVE_UP, stop, tally, limits)
+                return finish(start, SearchStatus.GAVE_UP, stop, tally, limits)
             node = queue.popleft()
             tally.expanded += 1
             if on_expand is not None:
@@ -83,7 +83,7 @@ def bfs(
                 if is_goal(nxt):
                     tally.distinct = tally.expanded
                     return finish(
-                        start, Status.SOLVED, Reason.GOAL, tally, limits, goal=child, optimal=True
+                        start, SearchStatus.SOLVED, Reason.GOAL, tally, limits, goal=child, optimal=True
                     )
                 if nh < math.inf:
                     queue.append(child)
@@ -91,6 +91,6 @@ def bfs(
                 tally.peak_frontier = len(queue)
     except KeyboardInterrupt:
         tally.distinct = tally.expanded
-        return finish(start, Status.GAVE_UP, Reason.INTERRUPTED, tally, limits)
+        return finish(start, SearchStatus.GAVE_UP, Reason.INTERRUPTED, tally, limits)
     tally.distinct = tally.expanded
-    return finish(start, Status.EXHAUSTED, Reason.EXHAUSTED, tally, limits)
+    return finish(start, SearchStatus.EXHAUSTED, Reason.EXHAUSTED, tally, limits)

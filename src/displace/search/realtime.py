@@ -23,7 +23,7 @@ from typing import Any
 
 from displace.search._core import Node, check_cost, finish
 from displace.search.budget import Budget, CancelFlag, Limits
-from displace.search.problem import (
+from displace.search.interface import (
     Heuristic,
     IsGoal,
     KeyFn,
@@ -32,7 +32,7 @@ from displace.search.problem import (
     Successors,
     identity,
 )
-from displace.search.result import Reason, SearchResult, Status, Tally
+from displace.search.result import Reason, SearchResult, SearchStatus, Tally
 
 __all__ = ["lrta_star", "rta_star"]
 
@@ -208,9 +208,9 @@ def _run(
             reason = Reason.GOAL if converged or trials == 1 else Reason.TRIALS
     tally.distinct = len(table)
     if found is None:
-        return finish(start, Status.GAVE_UP, reason, tally, limits)
+        return finish(start, SearchStatus.GAVE_UP, reason, tally, limits)
     optimal = converged and admissible and lookahead == 1
-    return finish(start, Status.SOLVED, reason, tally, limits, goal=found, optimal=optimal)
+    return finish(start, SearchStatus.SOLVED, reason, tally, limits, goal=found, optimal=optimal)
 
 
 def rta_star(
@@ -248,11 +248,11 @@ def rta_star(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "d", 1)], directed=False)
     >>> r = rta_star("a", succ, lambda s: s == "c", budget=Budget(nodes=100))
     >>> r.status, r.states[-1], r.optimal
-    (<Status.SOLVED: 'solved'>, 'c', False)
+    (<SearchStatus.SOLVED: 'solved'>, 'c', False)
     """
     return _run(
         start,
@@ -312,7 +312,7 @@ def lrta_star(
 
     Examples
     --------
-    >>> from displace.search.problem import graph_successors
+    >>> from displace.search.interface import graph_successors
     >>> succ = graph_successors([("a", "b", 1), ("b", "c", 1), ("a", "c", 3)])
     >>> r = lrta_star("a", succ, lambda s: s == "c", trials=10, admissible=True)
     >>> r.cost, r.optimal, r.stats.trials

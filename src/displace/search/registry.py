@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from types import MappingProxyType
 
+from displace.exceptions import UnknownNameError
 from displace.search.bestfirst import astar, dijkstra, greedy, weighted_astar
 from displace.search.bfs import bfs
-from displace.search.problem import SearchFunction
+from displace.search.interface import SearchFunction
 from displace.search.realtime import lrta_star, rta_star
 
 __all__ = ["ALGORITHMS", "get"]
@@ -26,7 +27,7 @@ ALGORITHMS: MappingProxyType[str, SearchFunction] = MappingProxyType(
 
 
 def get(name: str) -> SearchFunction:
-    """The search function called ``name`` (case-insensitive).
+    """The search function called ``name`` (case-insensitive); :class:`UnknownNameError` if none.
 
     Examples
     --------
@@ -35,10 +36,10 @@ def get(name: str) -> SearchFunction:
     >>> get("dfs")
     Traceback (most recent call last):
     ...
-    ValueError: unknown search algorithm 'dfs'; valid names: astar, bfs, dijkstra, greedy, ...
+    displace.exceptions.UnknownNameError: unknown search algorithm 'dfs'; valid names: astar, bfs, ...
     """
     try:
         return ALGORITHMS[name.strip().lower()]
     except (KeyError, AttributeError):
         valid = ", ".join(sorted(ALGORITHMS))
-        raise ValueError(f"unknown search algorithm {name!r}; valid names: {valid}") from None
+        raise UnknownNameError(f"unknown search algorithm {name!r}; valid names: {valid}") from None

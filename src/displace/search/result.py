@@ -10,17 +10,17 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
 
-__all__ = ["Reason", "SearchResult", "Stats", "Status", "Step", "Tally"]
+__all__ = ["Reason", "SearchResult", "SearchStatus", "Stats", "Step", "Tally"]
 
 
-class Status(StrEnum):
+class SearchStatus(StrEnum):
     """How a search ended.
 
     Examples
     --------
-    >>> Status.SOLVED == "solved"
+    >>> SearchStatus.SOLVED == "solved"
     True
-    >>> [s.name for s in Status]
+    >>> [s.name for s in SearchStatus]
     ['SOLVED', 'EXHAUSTED', 'GAVE_UP']
     """
 
@@ -146,7 +146,7 @@ class SearchResult:
 
     Attributes
     ----------
-    status : Status
+    status : SearchStatus
         How the search ended.
     path : tuple of Step
         The moves from ``start`` to a goal (empty when not solved, or when the
@@ -164,14 +164,14 @@ class SearchResult:
 
     Examples
     --------
-    >>> r = SearchResult(Status.SOLVED, (Step("go", "b", 2.0),), 2.0, Stats(), True, "a")
+    >>> r = SearchResult(SearchStatus.SOLVED, (Step("go", "b", 2.0),), 2.0, Stats(), True, "a")
     >>> bool(r), r.moves, r.states
     (True, ('go',), ('a', 'b'))
-    >>> bool(SearchResult(Status.GAVE_UP, (), None, Stats()))
+    >>> bool(SearchResult(SearchStatus.GAVE_UP, (), None, Stats()))
     False
     """
 
-    status: Status
+    status: SearchStatus
     path: tuple[Step, ...]
     cost: float | None
     stats: Stats = field(default_factory=Stats)
@@ -179,12 +179,12 @@ class SearchResult:
     start: Any = None
 
     def __bool__(self) -> bool:
-        return self.status is Status.SOLVED
+        return self.status is SearchStatus.SOLVED
 
     @property
     def solved(self) -> bool:
         """Whether a goal was reached."""
-        return self.status is Status.SOLVED
+        return self.status is SearchStatus.SOLVED
 
     @property
     def moves(self) -> tuple[Any, ...]:

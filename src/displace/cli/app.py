@@ -1,0 +1,150 @@
+"""The typer application and what every command shares: input or exit 2, exit codes, errors."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+
+if TYPE_CHECKING:
+    from ..motion.solution import Solution
+    from ..riddle.riddle import Riddle
+
+__all__ = [
+    "EXIT",
+    "RiddleArg",
+    "app",
+    "bench_app",
+    "check_names",
+    "console",
+    "draw_solution",
+    "fail",
+    "load_or_exit",
+    "load_solution_or_exit",
+    "main",
+    "split",
+    "write_or_exit",
+]
+
+app = typer.Typer(
+    name="displace",
+    help="Solve, verify and draw 2D object displacement riddles.",
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_enable=False,
+)
+bench_app = typer.Typer(
+    help="Benchmarks: the thesis's tables, OMPL as a peer, scaling.", no_args_is_help=True
+)
+app.add_typer(bench_app, name="bench")
+
+RiddleArg = Annotated[
+    str, typer.Argument(help="A riddle file, or a bundled riddle's name (see `displace list`).")
+]
+
+#: exit code by verdict: 0 solved, 1 unsolvable, 3 gave up (2 is invalid input)
+EXIT = {"solved": 0, "unsolvable": 1, "gave_up": 3}
+
+
+def console(stderr: bool = False) -> Any:
+    """A rich console without highlighting (stdout, or stderr)."""
+    from rich.console import Console
+
+    return Console(stderr=stderr, highlight=False, soft_wrap=True)
+
+
+def fail(message: str) -> typer.Exit:
+    """Print ``message`` in red on stderr; the exit (code 2) to raise."""
+    console(stderr=True).print(f"[red]{message}[/red]")
+    return typer.Exit(2)
+
+
+def check_names(**lookups: Callable[[], object]) -> None:
+    """Run each lookup (``get_planner(name)``…); an unknown name exits 2 with the valid ones."""
+    from ..exceptions import UnknownNameError
+
+    for lookup in lookups.values():
+        try:
+            lookup()
+        except UnknownNameError as exc:
+            raise fail(str(exc)) from None
+
+
+def load_or_exit(source: str, *, show_warnings: bool = True) -> Riddle:
+    """Load a riddle or exit 2 after printing every problem."""
+    from ..riddle.io import read_problems
+
+    riddle, problems = read_problems(source)
+    err = console(stderr=True)
+    for p in problems:
+        if p.severity == "error" or show_warnings:
+            style = "red" if p.severity == "error" else "yellow"
+            err.print(f"[{style}]{source}: {p}[/{style}]", markup=True, highlight=False)
+    if riddle is None:
+        raise typer.Exit(2)
+    return riddle
+
+
+def load_solution_or_exit(path: Path) -> Solution:
+    """Read a solution file or exit 2 after saying what is wrong with it."""
+    import json
+
+    from ..exceptions import RiddleFormatError
+    from ..motion.solution import Solution
+
+    err = console(stderr=True)
+    try:
+        return Solution.from_document(json.loads(path.read_text(encoding="utf-8")))
+    except FileNotFoundError:
+        err.print(f"[red]{path}: no such file[/red]")
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        err.print(f"[red]{path}: not JSON ({exc})[/red]")
+    except RiddleFormatError as exc:
+        for p in exc.problems:
+            err.print(f"[red]{path}: {p}[/red]")
+    raise typer.Exit(2)
+
+
+def write_or_exit(write: Callable[[], Any]) -> Any:
+    """Run a writer; a missing library or program, or an unknown format, is exit 2 with its message."""
+    from ..exceptions import FFmpegError, RendererNotAvailable, UnknownNameError
+
+    try:
+        return write()
+    except (RendererNotAvailable, FFmpegError, UnknownNameError) as exc:
+        raise fail(str(exc)) from None
+
+
+def draw_solution(
+    path: Path, riddle: Riddle, solution: Solution, *, quiet: bool = False, **options: Any
+) -> None:
+    """Write a solution's animation or picture and say so (`render`, `solve --animate/--picture`)."""
+    from ..render.output import ANIMATION_SUFFIXES, write_solution
+
+    say = console(stderr=quiet)
+    if not solution:
+        say.print("[yellow]no solution to draw[/yellow]")
+        return
+    held = write_or_exit(lambda: write_solution(path, riddle, solution, **options))
+    if path.suffix.lower() in ANIMATION_SUFFIXES:
+        say.print(f"wrote {path} ({held})")
+    else:
+        say.print(f"wrote {path}")
+
+
+def split(values: list[str] | None) -> list[str] | None:
+    """Comma lists from repeated options (``--planners a,b --planners c``), or ``None``."""
+    if not values:
+        return None
+    return [v.strip() for item in values for v in item.split(",") if v.strip()]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line with ``argv`` (default: ``sys.argv[1:]``); return the exit code."""
+    try:
+        app(args=argv, prog_name="displace")
+    except SystemExit as exc:
+        return exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    return 0

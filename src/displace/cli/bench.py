@@ -1,0 +1,110 @@
+"""``displace bench thesis|ompl|scaling``: the benchmarks of :mod:`displace.bench`, printed and written."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .app import bench_app, console, fail, split
+
+RESULTS = Path("benchmarks/results")
+
+
+def _log(message: str) -> None:
+    console(stderr=True).print(message, markup=False)
+
+
+@bench_app.command("thesis")
+def bench_thesis(
+    runs: Annotated[int, typer.Option(help="Runs per case (fresh planner each).", min=1)] = 10,
+    budget: Annotated[float, typer.Option(help="Seconds per run before giving up.", min=0)] = 60.0,
+    planners: Annotated[
+        list[str] | None, typer.Option(help="plist, flist, fcell, auto (comma list).")
+    ] = None,
+    riddles: Annotated[
+        list[str] | None,
+        typer.Option(
+            help="Riddle names (default: the thesis's); 'showcase' the four of Figures 1.1 "
+            "and 6.1; a group ('puzzles'); 'all' every bundled one."
+        ),
+    ] = None,
+    override: Annotated[
+        list[str] | None,
+        typer.Option(help="PLANNER=RUNSxBUDGET, e.g. plist=3x120: own runs and budget."),
+    ] = None,
+    out: Annotated[Path, typer.Option(help="Directory for CSV, JSON, TXT and PNG.")] = RESULTS,
+    stem: Annotated[
+        str | None,
+        typer.Option(help="File name stem (default: the riddles and planners, e.g. showcase-auto)."),
+    ] = None,
+    plot: Annotated[bool, typer.Option(help="Draw the Figure 5.5 plot.")] = True,
+) -> None:
+    """The thesis's riddles x planners x runs, printed like its Tables 5.1-5.4."""
+    from ..bench import thesis
+    from ..exceptions import UnknownNameError
+
+    extra: dict[str, tuple[int, float]] = {}
+    for item in override or []:
+        name, _, spec = item.partition("=")
+        n, _, b = spec.partition("x")
+        extra[name.lower()] = (int(n), float(b))
+    try:
+        text, paths = thesis.run_and_write(
+            split(riddles), split(planners), runs=runs, budget_s=budget, overrides=extra,
+            out=out, stem=stem, plot=plot, log=_log,
+        )  # fmt: skip
+    except UnknownNameError as exc:
+        raise fail(str(exc)) from None
+    console().print(text, markup=False)
+    for p in paths:
+        console().print(f"wrote {p}", markup=False)
+
+
+@bench_app.command("ompl")
+def bench_ompl(
+    seeds: Annotated[int, typer.Option(help="OMPL seeds 1..N.", min=1)] = 10,
+    time_limit: Annotated[float, typer.Option(help="OMPL seconds per run.", min=0)] = 20.0,
+    budget: Annotated[float, typer.Option(help="auto's seconds per run.", min=0)] = 60.0,
+    planners: Annotated[
+        list[str] | None, typer.Option(help="OMPL geometric planners (default RRTConnect,RRT).")
+    ] = None,
+    riddles: Annotated[list[str] | None, typer.Option(help="Riddle names.")] = None,
+    peers: Annotated[
+        Path | None, typer.Option(help="Directory of OMPL.app peer riddles + timing jsonl.")
+    ] = None,
+    peer_budget: Annotated[float, typer.Option(help="auto's seconds per peer riddle.")] = 60.0,
+    out: Annotated[Path, typer.Option(help="Output directory.")] = RESULTS,
+) -> None:
+    """OMPL (all pieces at once: a relaxation) against auto on the same riddles."""
+    from ..bench import ompl_peer
+    from ..bench import peers as peer_mod
+
+    ok, why = ompl_peer.available()
+    if not ok:
+        _log(f"OMPL skipped: {why}")
+    report = peer_mod.run_ompl_bench(
+        split(riddles), split(planners) or ["RRTConnect", "RRT"], seeds=seeds,
+        time_limit=time_limit, budget_s=budget, peers_dir=peers, peer_budget=peer_budget,
+        out_dir=out, run_ompl=ok, log=_log,
+    )  # fmt: skip
+    console().print(report, markup=False)
+
+
+@bench_app.command("scaling")
+def bench_scaling(
+    pieces: Annotated[str, typer.Option(help="Piece counts.")] = "2,5,10,20,30,50",
+    seeds: Annotated[int, typer.Option(help="Seeds per count.", min=1)] = 3,
+    budget: Annotated[float, typer.Option(help="auto's seconds per riddle.", min=0)] = 60.0,
+    walk_per_piece: Annotated[int, typer.Option(help="Backward-walk moves per piece.")] = 3,
+    out: Annotated[Path, typer.Option(help="Output directory.")] = RESULTS,
+) -> None:
+    """auto and the kernel's all-moves query on synthetic riddles of 2 to 50 pieces."""
+    from ..bench import scaling
+
+    counts = [int(x) for x in pieces.split(",") if x.strip()]
+    text = scaling.run_scaling(
+        counts, seeds=seeds, budget_s=budget, out_dir=out, walk_per_piece=walk_per_piece, log=_log
+    )
+    console().print(text, markup=False)

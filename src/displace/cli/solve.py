@@ -1,0 +1,153 @@
+"""``displace solve``: solve, clean up, verify; print (or write) the answer, draw it on request."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from .app import EXIT, RiddleArg, app, check_names, console, draw_solution, fail, load_or_exit
+
+
+@app.command()
+def solve(
+    riddle: RiddleArg,
+    planner: Annotated[str, typer.Option(help="auto (default), plist, flist or fcell.")] = "auto",
+    search: Annotated[
+        str | None,
+        typer.Option(
+            help="astar, dijkstra, bfs, wastar, greedy, rta or lrta; default: the planner's."
+        ),
+    ] = None,
+    heuristic: Annotated[
+        str | None,
+        typer.Option(
+            help="zero, thesis, straight-line, gauss or blockers; default: the planner's."
+        ),
+    ] = None,
+    time_limit: Annotated[float, typer.Option(help="Seconds before giving up.", min=0)] = 60.0,
+    max_nodes: Annotated[
+        int | None, typer.Option(help="Expanded nodes before giving up.", min=1)
+    ] = None,
+    memory_limit: Annotated[
+        float | None, typer.Option(help="MB of memory growth before giving up.")
+    ] = None,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print the solution document on stdout.")
+    ] = False,
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Write the solution file here.")
+    ] = None,
+    cleanup: Annotated[bool, typer.Option(help="Shorten a found solution (re-verified).")] = True,
+    animate: Annotated[
+        Path | None,
+        typer.Option(help="Write an animation of the solution: .gif (or .mp4 with ffmpeg)."),
+    ] = None,
+    picture: Annotated[
+        Path | None,
+        typer.Option(help="Write a picture of the solution: .png, .svg or .pdf."),
+    ] = None,
+) -> None:
+    """Solve a riddle: print the moves, the verdict and the statistics.
+
+    Exit code 0 solved, 1 unsolvable (the move model's graph was exhausted),
+    2 invalid input, 3 a limit was reached (or Ctrl-C).
+    """
+    from .. import solve as run
+    from ..planners.heuristics import get_heuristic
+    from ..planners.registry import get_planner
+    from ..render.output import ANIMATION_SUFFIXES, PICTURE_SUFFIXES
+    from ..search import Budget, get
+
+    lookups: dict[str, Any] = {"planner": lambda: get_planner(planner)}
+    if search is not None:
+        lookups["search"] = lambda: get(search)
+    if heuristic is not None:
+        lookups["heuristic"] = lambda: get_heuristic(heuristic)
+    check_names(**lookups)
+    if animate is not None and animate.suffix.lower() not in ANIMATION_SUFFIXES:
+        raise fail(f"{animate}: an animation is a .gif or .mp4 file")
+    if picture is not None and picture.suffix.lower() not in PICTURE_SUFFIXES:
+        raise fail(f"{picture}: a picture is a .png, .svg or .pdf file")
+    r = load_or_exit(riddle)
+    err = console(stderr=True)
+    budget = Budget(seconds=time_limit or None, nodes=max_nodes, memory_mb=memory_limit)
+    progress, status = _progress(err)
+    try:
+        sol = run(
+            r,
+            planner=planner.lower(),
+            search=search.lower() if search else None,
+            heuristic=heuristic,
+            budget=budget,
+            progress=progress,
+            cleanup=cleanup,
+        )
+    finally:
+        if status is not None:
+            status.stop()
+    if output is not None:
+        output.write_text(sol.dumps(), encoding="utf-8")
+    if as_json:
+        sys.stdout.write(sol.dumps())
+    else:
+        print_solution(r, sol)
+        if output is not None:
+            console().print(f"wrote {output}")
+    for path in (p for p in (animate, picture) if p is not None):
+        draw_solution(path, r, sol, quiet=as_json)
+        if not sol:
+            break  # "no solution to draw" is said once
+    raise typer.Exit(EXIT[sol.status])
+
+
+def _progress(err: Any) -> tuple[Any, Any]:
+    """A progress callback that updates a spinner on stderr, only when stderr is a terminal."""
+    if not err.is_terminal:
+        return None, None
+    status = err.status("searching…")
+    status.start()
+
+    def progress(stats: Any) -> None:
+        status.update(
+            f"searching… {stats.expanded} expanded, {stats.generated} generated, "
+            f"{stats.seconds:.1f} s"
+        )
+
+    return progress, status
+
+
+def print_solution(riddle: Any, sol: Any) -> None:
+    """The verdict, the moves with the poses they reach, and one line of statistics."""
+    out = console()
+    st = sol.stats
+    if sol.status == "solved":
+        out.print(f"[green]solved[/green] {riddle.name} in {len(sol.moves)} moves", end="")
+        out.print(
+            f" ([bold]optimal[/bold] in {sol.metric})" if sol.optimal else " (not proven optimal)"
+        )
+        width = len(str(len(sol.moves)))
+        for k, (m, pose) in enumerate(zip(sol.moves, sol.poses, strict=True), 1):
+            out.print(f"  {k:>{width}}. {m!s:<24} → {pose}")
+    elif sol.status == "unsolvable":
+        out.print(
+            f"[red]unsolvable[/red] {riddle.name}: every state reachable under this move model was explored"
+        )
+        out.print(f"  move model: {sol.model}")
+    else:
+        why = "interrupted (Ctrl-C)" if st.reason in ("interrupted", "cancelled") else (
+            f"its {st.reason} limit was reached"
+        )
+        out.print(f"[yellow]gave up[/yellow] {riddle.name}: {why}; nothing was proven")
+    tail = ""
+    if st.found_moves is not None and st.found_moves != len(sol.moves):
+        tail = f", {st.found_moves} moves before clean-up"
+    seconds = st.seconds if st.total_seconds is None else st.total_seconds
+    out.print(
+        f"  {st.planner} + {st.search} ({st.heuristic}): {st.expanded} expanded, "
+        f"{st.generated} generated, {seconds:.3f} s"
+        + (", verified" if st.verified else "")
+        + tail
+    )

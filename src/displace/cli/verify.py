@@ -1,0 +1,29 @@
+"""``displace verify``: replay a solution file with the independent verifier."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from .app import RiddleArg, app, console, load_or_exit, load_solution_or_exit
+
+
+@app.command()
+def verify(
+    riddle: RiddleArg,
+    solution: Annotated[Path, typer.Argument(help="A displace-solution/1 file.")],
+) -> None:
+    """Replay a solution independently (shapely sweeps). Exit 0 valid, 1 invalid, 2 bad input."""
+    from ..verifier import verify_solution
+
+    r = load_or_exit(riddle, show_warnings=False)
+    sol = load_solution_or_exit(solution)
+    report = verify_solution(r, sol)
+    if report:
+        console().print(f"[green]valid[/green]: {len(sol.moves)} moves solve {r.name}")
+        return
+    for p in report.problems:
+        console().print(f"[red]invalid[/red]: {p}")
+    raise typer.Exit(1)

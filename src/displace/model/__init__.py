@@ -1,1 +1,0 @@
-"""Layer 2, the riddle model: pieces, poses, riddles, the file format and its validation."""

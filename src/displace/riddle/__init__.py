@@ -1,0 +1,12 @@
+"""Layer 2, the riddle: what a riddle is, how it is written down, and the bundled ones.
+
+* :mod:`.riddle` — :class:`~.riddle.Riddle`, :class:`~.riddle.Piece`, :class:`~.riddle.Wall`,
+  :class:`~.riddle.Target` (immutable; the problem a planner reads);
+* :mod:`.pose` — :class:`~.pose.Pose` and where a pose puts a piece;
+* :mod:`.format` — the ``displace-riddle/1`` document (pydantic models, JSON Schema);
+* :mod:`.io` — ``load``/``loads``/``dumps`` and the bundled riddles (``bundled/``);
+* :mod:`.validation` — every problem of a document, one checker per element;
+* :mod:`.problems`, :mod:`.jsontext` — a validation finding; readable JSON text.
+
+The package itself imports nothing (pydantic loads only when a file is read).
+"""

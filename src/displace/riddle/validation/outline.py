@@ -1,0 +1,75 @@
+"""The checker of one polygon (the border, a wall's, a piece's), and the overlap measures.
+
+A polygon needs three distinct vertices, an area, and no edges that meet where
+a simple polygon's must not (the crossing point is named).  Overlaps count when
+their area exceeds ``eps × perimeter``: touching is not overlap.
+
+Examples
+--------
+>>> poly, problems = check_polygon("walls[0].polygon", [(0, 0), (2, 2), (2, 0), (0, 2)])
+>>> poly is None, str(problems[0])
+(True, 'error: walls[0].polygon: self-intersecting polygon: edge 0 ((0, 0)–(2, 2)) meets edge 2 ((2, 0)–(0, 2)) at (1, 1)')
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from ...geometry.polygon import first_self_intersection, signed_area
+from ..problems import Problem
+
+__all__ = ["area_eps", "check_polygon", "outside_area", "overlap_area"]
+
+
+def check_polygon(path: str, points: Any) -> tuple[Any, list[Problem]]:
+    """A shapely polygon for ``points``, or ``None`` and the problems that forbid it."""
+    import shapely
+
+    pts = [tuple(map(float, p)) for p in points]
+    dedup = [p for k, p in enumerate(pts) if p != pts[k - 1]] if len(pts) > 1 else pts
+    if len(set(dedup)) < 3:
+        return None, [Problem("error", path, f"fewer than 3 distinct vertices ({len(set(dedup))})")]
+    ring = shapely.LinearRing(dedup)
+    poly = shapely.Polygon(ring)
+    x0, y0, x1, y1 = poly.bounds
+    extent = max(math.hypot(x1 - x0, y1 - y0), 1e-300)
+    crossing = first_self_intersection(dedup)
+    if crossing is None and abs(signed_area(dedup)) <= 1e-12 * extent * extent:
+        return None, [Problem("error", path, "zero area (all vertices on one line)")]
+    if crossing is not None:
+        i, j, (x, y) = crossing
+        return None, [
+            Problem(
+                "error",
+                path,
+                f"self-intersecting polygon: edge {i} ({_fmt(dedup[i])}–{_fmt(dedup[(i + 1) % len(dedup)])}) "
+                f"meets edge {j} ({_fmt(dedup[j])}–{_fmt(dedup[(j + 1) % len(dedup)])}) at {_fmt((x, y))}",
+            )
+        ]
+    if not poly.is_valid:
+        return None, [
+            Problem("error", path, f"not a simple polygon: {shapely.is_valid_reason(poly)}")
+        ]
+    return poly, []
+
+
+def _fmt(p: tuple[float, float]) -> str:
+    return f"({p[0]:.6g}, {p[1]:.6g})"
+
+
+def area_eps(geom: Any, eps: float) -> float:
+    """Overlap areas below eps × perimeter are contact, not overlap."""
+    return eps * max(geom.length, eps)
+
+
+def outside_area(geom: Any, border: Any) -> float:
+    """The area of ``geom`` outside ``border``."""
+    return float(geom.difference(border).area)
+
+
+def overlap_area(a: Any, b: Any) -> float:
+    """The area ``a`` and ``b`` share."""
+    if not a.intersects(b):
+        return 0.0
+    return float(a.intersection(b).area)
