@@ -1,0 +1,80 @@
+"""Time ``auto`` on every bundled riddle in two source trees, side by side.
+
+Each run is a fresh interpreter with one tree's ``src`` first on ``sys.path``;
+the trees alternate run by run, so machine noise falls on both alike.  Prints,
+per riddle, both medians, their ratio (new / old) and whether the answers agree
+(status and move count).
+
+    python benchmarks/compare_trees.py OLD_SRC NEW_SRC [--runs 5] [--budget 30] [--riddles thesis/]
+
+Example (the redesign against the commit before it)::
+
+    git worktree add /tmp/base 9029521
+    python benchmarks/compare_trees.py /tmp/base/src src --runs 5
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+from pathlib import Path
+
+#: runs inside the child interpreter; works with the old names and the new
+CHILD = r"""
+import json, sys, time
+try:
+    from displace.riddle.io import bundled_names, load as load_riddle
+except ImportError:
+    from displace.model.io import bundled_names, load_riddle
+from displace.planners.registry import get_planner
+from displace.search.budget import Budget
+out = {}
+for name in [n for n in bundled_names() if n.startswith(PREFIX)]:
+    riddle = load_riddle(name)
+    start = time.perf_counter()
+    answer = get_planner("auto")(riddle).solve(budget=Budget(seconds=BUDGET))
+    seconds = time.perf_counter() - start
+    status = getattr(answer.status, "value", answer.status)
+    out[name] = [seconds, str(status), len(answer.moves)]
+print(json.dumps(out))
+"""
+
+
+def run_tree(src: Path, budget: float, prefix: str) -> dict[str, list]:
+    code = f"import sys; sys.path.insert(0, {str(src)!r})\nBUDGET = {budget}\nPREFIX = {prefix!r}\n" + CHILD
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("old", type=Path)
+    parser.add_argument("new", type=Path)
+    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--budget", type=float, default=30.0)
+    parser.add_argument("--riddles", default="", help="only bundled names starting so (thesis/)")
+    args = parser.parse_args()
+    runs: dict[str, list[dict]] = {"old": [], "new": []}
+    for i in range(args.runs):
+        for label, src in (("old", args.old), ("new", args.new)):
+            runs[label].append(run_tree(src.resolve(), args.budget, args.riddles))
+        print(f"run {i + 1}/{args.runs} done", file=sys.stderr)
+    names = sorted(set(runs["old"][0]) & set(runs["new"][0]))
+    print(f"{'riddle':34} {'old s':>9} {'new s':>9} {'new/old':>8}  answers")
+    ratios = []
+    for name in names:
+        old = statistics.median(r[name][0] for r in runs["old"])
+        new = statistics.median(r[name][0] for r in runs["new"])
+        same = runs["old"][0][name][1:] == runs["new"][0][name][1:]
+        ratios.append(new / old if old else 1.0)
+        print(f"{name:34} {old:9.4f} {new:9.4f} {ratios[-1]:8.2f}  "
+              f"{'same' if same else 'DIFFER'} {runs['new'][0][name][1:]}")
+    geo = statistics.geometric_mean(ratios)
+    print(f"{'geometric mean of new/old':34} {'':9} {'':9} {geo:8.2f}")
+
+
+if __name__ == "__main__":
+    main()
