@@ -97,6 +97,16 @@ class SolutionStats:
     """:func:`displace.solve`: the independent verifier accepted the answer."""
     total_seconds: float | None = None
     """:func:`displace.solve`: planner, clean-up and verification together."""
+    engine: str | None = None
+    """``"lattice"`` when the lattice engine (:mod:`displace.lattice`) searched."""
+    method: str | None = None
+    """The lattice engine's search: ``"breadth-first"``, ``"bidirectional"``, ``"dijkstra"``."""
+    cost: float | None = None
+    """The answer's cost in its metric (moves, steps or path length)."""
+    states: int | None = None
+    """How many positions an exhausted search reached (the cluster of the start)."""
+    proof: dict[str, str] | None = None
+    """Why ``unsolvable`` holds: ``{"kind": ..., "detail": ...}``."""
 
     def to_document(self) -> dict[str, Any]:
         """The fields as a JSON object, unset ones left out."""

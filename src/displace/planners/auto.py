@@ -42,6 +42,15 @@ the lattice, searched breadth-first by default (as fast there, and optimal); any
 sliding-block riddle searched breadth-first or by Dijkstra sees the complete
 lattice graph alone, so its answer is the true minimum.
 
+Breadth-first search and Dijkstra on a riddle that compiles onto a lattice
+(:func:`displace.lattice.board.why_not`: rectilinear border, walls and pieces,
+x/y slides) run on the lattice engine (:mod:`displace.lattice`): packed-int
+states, bidirectional when the targets fix the whole goal state, the same
+optimal counts, and ``unsolvable`` with the proof ``lattice-exhausted``.  Such a
+board of at most :data:`ENGINE_CELLS` lattice cells is searched that way by
+default; on a finer lattice (``intro/boxes``: half-unit steps, 1,464 cells)
+the pieces have room to wander and the tiers answer first.
+
 Examples
 --------
 >>> from displace.riddle.io import load
@@ -52,18 +61,22 @@ Examples
 
 from __future__ import annotations
 
+import time
 from dataclasses import replace
 from typing import Any
 
+from ..exceptions import UnsupportedRiddleError
+from ..lattice.board import compile_board, why_not
+from ..lattice.search import solve as solve_on_lattice
 from ..motion.keys import StateKey
 from ..motion.lattice import riddle_lattice
 from ..motion.move_model import MoveModel
-from ..motion.sliding_blocks import sliding_block_generator
-from ..motion.solution import Solution, Verdict
+from ..motion.sliding_blocks import LATTICE_MODEL, sliding_block_generator
+from ..motion.solution import Solution, SolutionStats, Verdict
 from ..motion.successors import MoveGenerator
 from ..motion.world import World
 from ..riddle.riddle import Riddle
-from ..search import Budget
+from ..search import Budget, SearchStatus
 from .base import Graph, Planner
 
 __all__ = ["Auto", "is_sliding_block"]
@@ -74,6 +87,12 @@ TIER_NODES = (300, 1_000, 1_000)
 
 #: the lattice tier is only tried when it has at most this many stops across the border
 _MAX_LATTICE_STOPS = 64
+
+#: a lattice board of at most this many cells is searched by the lattice engine by default
+ENGINE_CELLS = 400
+
+#: what one node of the search is (the generic searches' and the lattice engine's alike)
+_NODE = "every piece's pose within the tolerance; congruent interchangeable pieces as a set"
 
 
 def _has_lattice(riddle: Riddle) -> bool:
@@ -125,7 +144,9 @@ class Auto(Planner):
     def build(self, riddle: Riddle) -> Graph:
         world = World(riddle)
         key = StateKey(riddle)
-        node = "every piece's pose within the tolerance; congruent interchangeable pieces as a set"
+        node = _NODE
+        #: whether breadth-first search and Dijkstra run on the lattice engine
+        self.on_lattice = why_not(riddle) is None
 
         def graph(model: MoveModel) -> Graph:
             return Graph(MoveGenerator(world, model), key, 1.0, "moves", node)
@@ -142,6 +163,8 @@ class Auto(Planner):
                 self.default_search = "bfs"
                 self.tiers = [self.complete]
                 return self.complete
+        if self.on_lattice and _lattice_cells(riddle) <= ENGINE_CELLS:
+            self.default_search = "bfs"
         coarse = MoveModel(
             frozenset({"contact", "target"}),
             frozenset({"target", "clear-fixed"}),
@@ -173,6 +196,7 @@ class Auto(Planner):
         search: str | None = None,
         heuristic: str | None = None,
         budget: Budget | None = None,
+        metric: str = "moves",
         **kw: Any,
     ) -> Solution:
         """Search the tiers in turn within one budget.
@@ -180,9 +204,26 @@ class Auto(Planner):
         Every tier but the last may expand at most :data:`TIER_NODES` nodes; a tier
         that is exhausted or reaches that cap hands over to the next (each tier's
         move model contains the previous one's), so only the last tier's
-        exhaustion is reported as ``unsolvable``.
+        exhaustion is reported as ``unsolvable``.  Breadth-first search and
+        Dijkstra on a lattice board run on the lattice engine instead, which also
+        counts in the ``steps`` and ``path`` metrics (see :mod:`displace.lattice`).
         """
         budget = budget or Budget()
+        name = search or self.default_search
+        if (
+            self.on_lattice
+            and name in ("bfs", "dijkstra")
+            and heuristic in (None, "zero")
+            and kw.get("on_expand") is None
+        ):
+            return self._solve_on_lattice(
+                name, budget, metric, kw.get("progress"), kw.get("cancel")
+            )
+        if metric != "moves":
+            raise UnsupportedRiddleError(
+                f"metric {metric!r} needs a sliding-block riddle on a lattice searched by bfs"
+                + ("" if self.on_lattice else f" ({why_not(self.riddle)})")
+            )
         tiers = self.tiers
         if self.complete is not None and (search or self.default_search) in ("bfs", "dijkstra"):
             tiers = [self.complete]  # an optimal search must see the complete model only
@@ -220,3 +261,62 @@ class Auto(Planner):
         assert sol is not None and sol.stats is not None
         totals["seconds"] = round(totals["seconds"], 6)
         return replace(sol, stats=replace(sol.stats, **totals, tiers=n))
+
+    def _solve_on_lattice(
+        self, search: str, budget: Budget, metric: str, progress: Any, cancel: Any
+    ) -> Solution:
+        """Breadth-first search on the lattice engine, answered as the generic searches answer."""
+        t0 = time.perf_counter()
+        board = compile_board(self.riddle)
+        if budget.seconds is not None:  # the budget covers the compilation too
+            budget = replace(budget, seconds=max(budget.seconds - (time.perf_counter() - t0), 0.0))
+        res = solve_on_lattice(board, metric=metric, budget=budget, cancel=cancel, progress=progress)
+        model = LATTICE_MODEL.describe(self.riddle.rotation_step)
+        stats = SolutionStats(
+            planner=self.name,
+            search=search,
+            heuristic="zero",
+            expanded=res.stats.expanded,
+            generated=res.stats.generated,
+            peak_frontier=res.stats.peak_frontier,
+            distinct=res.stats.distinct,
+            seconds=round(time.perf_counter() - t0, 6),
+            reason=str(res.stats.reason),
+            node=_NODE,
+            tiers=1,
+            engine="lattice",
+            method=res.method,
+        )
+        if res.status is SearchStatus.SOLVED:
+            return Solution.from_moves(
+                self.riddle,
+                list(res.moves),
+                status=Verdict.SOLVED,
+                optimal=True,
+                metric=metric,
+                stats=replace(stats, cost=res.cost),
+                model=model,
+            )
+        if res.status is SearchStatus.EXHAUSTED:
+            proof = {
+                "kind": res.proof,
+                "detail": f"the complete lattice graph ({model}) was searched to the end: "
+                f"{res.cluster} positions reachable, none solves the riddle",
+            }
+            return Solution(
+                riddle=self.riddle.name,
+                status=Verdict.UNSOLVABLE,
+                metric=metric,
+                stats=replace(stats, proof=proof, states=res.cluster),
+                model=model,
+            )
+        return Solution(
+            riddle=self.riddle.name, status=Verdict.GAVE_UP, metric=metric, stats=stats, model=model
+        )
+
+
+def _lattice_cells(riddle: Riddle) -> int:
+    """Lattice cells of the border's bounding box (the riddle compiles onto a lattice)."""
+    gx, gy = riddle_lattice(riddle) or (1.0, 1.0)
+    x0, y0, x1, y1 = riddle.bounds
+    return round((x1 - x0) / gx) * round((y1 - y0) / gy)

@@ -1,0 +1,427 @@
+"""Breadth-first searches over packed states: to the goal, from both ends, and over a whole cluster.
+
+* :func:`solve` — the optimal solution in a metric, or a proof that none exists.
+  When the targets determine the whole goal state (:attr:`Board.goal_key`, e.g.
+  the 8-puzzle with every tile targeted) it searches from both ends, a level at
+  a time on the side with the smaller frontier, and stops at the first state
+  both sides have reached (optimal: see :func:`_bidirectional`); otherwise it
+  searches forward against the set of goal states (Klotski's main block, Rush
+  Hour's red car).  A search that runs out of states has explored a whole
+  connected component of the complete lattice graph without meeting a goal: a
+  proof, named ``lattice-exhausted``, that the riddle cannot be solved (every
+  sequence of slides of rectilinear pieces on a lattice has a counterpart on
+  the lattice with no more moves: round every coordinate down).
+* :func:`explore` — every state reachable from a start (its *cluster*), and each
+  one's distance to the nearest goal state: what a generator needs to take the
+  farthest state of a cluster, as Fogleman's Rush Hour database does, and what a
+  rating counts.
+
+States are ints, visited sets are dicts of ints (child -> parent), frontiers
+are lists of ints.  Budgets (:class:`~displace.search.Budget`), ``cancel`` and
+``progress`` behave as in :mod:`displace.search`; the limits are polled every
+:data:`POLL_EVERY` expansions (and exactly at a node limit).
+
+Examples
+--------
+>>> from displace.riddle.io import load
+>>> from displace.lattice.board import compile_board
+>>> board = compile_board(load("puzzles/pennant"))
+>>> res = solve(board)
+>>> res.status, res.cost, res.method, len(res.moves)
+(<SearchStatus.SOLVED: 'solved'>, 62, 'breadth-first', 62)
+>>> solve(board, metric="path").cost
+59
+>>> cluster = explore(compile_board(load("puzzles/rush-hour-51")))
+>>> len(cluster.states), cluster.distance[cluster.start], cluster.radius
+(4780, 51, 51)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Container, Mapping, Sequence
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from ..motion.moves import Translate
+from ..riddle.pose import Pose
+from ..search.budget import Budget, CancelFlag
+from ..search.result import Reason, SearchStatus, Stats, Tally
+from .board import Board
+from .expand import Successors, check_metric, moves_along, successor_function
+
+__all__ = ["POLL_EVERY", "PROOF", "Cluster", "LatticeResult", "explore", "solve"]
+
+#: expansions between two polls of the budget
+POLL_EVERY = 256
+
+#: the name of the proof an exhausted lattice search gives (issue 12's proof kinds)
+PROOF = "lattice-exhausted"
+
+
+@dataclass(frozen=True)
+class LatticeResult:
+    """The outcome of :func:`solve`; truthy iff solved.
+
+    Attributes
+    ----------
+    status : SearchStatus
+        ``SOLVED`` (an optimal solution), ``EXHAUSTED`` (no goal in the start's
+        component of the complete lattice graph: unsolvable, see :attr:`proof`) or
+        ``GAVE_UP`` (a limit, cancellation or Ctrl-C: ``stats.reason`` says which).
+    metric : str
+        ``moves``, ``steps`` or ``path`` (see :mod:`displace.lattice.expand`).
+    method : str
+        ``breadth-first`` (against the set of goal states) or ``bidirectional``.
+    cost : int or None
+        The optimal number of moves in :attr:`metric`, when solved.
+    states : tuple of int
+        The packed states from the start to the goal, when solved.
+    moves : tuple of Translate
+        The straight slides, in the riddle's coordinates, that replay the solution.
+        Their number is :attr:`cost` for ``moves`` and ``steps``; for ``path`` a
+        move of :attr:`cost` may take several slides of the same piece.
+    stats : Stats
+        Expansions, states generated and stored (``distinct``), seconds, reason.
+    cluster : int or None
+        When exhausted: the number of states of the component searched to its end.
+    """
+
+    status: SearchStatus
+    metric: str
+    method: str
+    cost: int | None = None
+    states: tuple[int, ...] = ()
+    moves: tuple[Translate, ...] = ()
+    stats: Stats = field(default_factory=Stats)
+    cluster: int | None = None
+
+    def __bool__(self) -> bool:
+        return self.status is SearchStatus.SOLVED
+
+    @property
+    def solved(self) -> bool:
+        return self.status is SearchStatus.SOLVED
+
+    @property
+    def optimal(self) -> bool:
+        """Whether :attr:`cost` is proven minimal (every solution found here is)."""
+        return self.status is SearchStatus.SOLVED
+
+    @property
+    def proof(self) -> str | None:
+        """``"lattice-exhausted"`` when the search proved the riddle unsolvable, else ``None``."""
+        return PROOF if self.status is SearchStatus.EXHAUSTED else None
+
+
+@dataclass(frozen=True)
+class Cluster:
+    """Every state reachable from a start, with each one's distance to the nearest goal state.
+
+    ``distance`` is empty when the cluster holds no goal state; since every move
+    can be undone, a cluster with a goal has none without a way to it (no dead
+    ends on the lattice).  ``complete`` is False when a limit stopped the
+    exploration: then ``states`` is the part seen and ``distance`` is empty.
+    """
+
+    metric: str
+    start: int
+    states: tuple[int, ...]  # breadth-first order from the start
+    goals: tuple[int, ...]
+    distance: Mapping[int, int]
+    edges: int  # moves out of the states of the cluster, all counted
+    complete: bool
+    stats: Stats
+
+    @property
+    def branching(self) -> float:
+        """Mean number of moves out of a state."""
+        return self.edges / len(self.states) if self.states else 0.0
+
+    @property
+    def radius(self) -> int | None:
+        """The greatest distance to a goal state in the cluster (``None`` without goals)."""
+        return max(self.distance.values()) if self.distance else None
+
+    def farthest(self) -> tuple[int, ...]:
+        """The states at the greatest distance from every goal state, in breadth-first order."""
+        r = self.radius
+        if r is None:
+            return ()
+        d = self.distance
+        return tuple(s for s in self.states if d[s] == r)
+
+
+class _Meter:
+    """A running budget polled every :data:`POLL_EVERY` expansions, with the counters it reports."""
+
+    def __init__(
+        self, budget: Budget | None, cancel: CancelFlag | None, progress: Callable | None
+    ) -> None:
+        self.limits = (budget or Budget()).start(cancel=cancel, progress=progress)
+        self.nodes = None if budget is None else budget.nodes
+        self.tally = Tally()
+
+    def next_poll(self, expanded: int) -> int:
+        n = expanded + POLL_EVERY
+        return n if self.nodes is None else min(n, max(self.nodes, expanded))
+
+    def poll(self, expanded: int, generated: int, distinct: int, frontier: int) -> Reason | None:
+        t = self.tally
+        t.expanded, t.generated, t.distinct = expanded, generated, distinct
+        t.peak_frontier = max(t.peak_frontier, frontier)
+        return self.limits.poll(t)
+
+    def stats(self, reason: str) -> Stats:
+        return self.tally.snapshot(self.limits.elapsed, reason)
+
+
+def _chain(parent: Mapping[int, int], s: int) -> list[int]:
+    """``s`` and its ancestors up to the root (whose parent is itself)."""
+    out = [s]
+    while parent[s] != s:
+        s = parent[s]
+        out.append(s)
+    return out
+
+
+class _Stop(Exception):
+    def __init__(self, reason: Reason) -> None:
+        self.reason = reason
+
+
+class _Level:
+    """Expands whole frontiers, counting for the meter; the searches share it."""
+
+    def __init__(self, succ: Successors, meter: _Meter) -> None:
+        self.succ = succ
+        self.meter = meter
+        self.expanded = 0
+        self.generated = 0
+        self.distinct = 0
+        self.due = meter.next_poll(0)
+
+    def expand(
+        self,
+        frontier: list[int],
+        mine: dict[int, int],
+        *,
+        goal: tuple[int, int] = (0, -1),
+        other: Container[int] = (),
+    ) -> tuple[list[int], int | None]:
+        """The next frontier of ``mine``, and the first new state that is a goal or in ``other``.
+
+        ``goal`` is ``(mask, value)``: a goal state ``s`` has ``s & mask == value``
+        (the default matches none).  A hit ends the expansion at once.
+        """
+        succ = self.succ
+        gm, gv = goal
+        nxt: list[int] = []
+        push = nxt.append
+        expanded, generated, due = self.expanded, self.generated, self.due
+        try:
+            for s in frontier:
+                if expanded >= due:
+                    stop = self.meter.poll(
+                        expanded, generated, self.distinct + len(mine), len(frontier) + len(nxt)
+                    )
+                    if stop is not None:
+                        raise _Stop(stop)
+                    due = self.meter.next_poll(expanded)
+                expanded += 1
+                kids = succ(s)
+                generated += len(kids)
+                for c in kids:
+                    if c not in mine:
+                        mine[c] = s
+                        if c & gm == gv or c in other:
+                            return nxt, c
+                        push(c)
+            return nxt, None
+        finally:
+            self.expanded, self.generated, self.due = expanded, generated, due
+            t = self.meter.tally
+            t.expanded, t.generated = expanded, generated
+            t.peak_frontier = max(t.peak_frontier, len(frontier), len(nxt))
+
+
+def solve(
+    board: Board,
+    *,
+    metric: str = "moves",
+    start: int | Sequence[Pose] | None = None,
+    budget: Budget | None = None,
+    cancel: CancelFlag | None = None,
+    progress: Callable[[Stats], object] | None = None,
+) -> LatticeResult:
+    """The optimal solution of ``board`` in ``metric`` from ``start`` (default: the riddle's start).
+
+    Parameters
+    ----------
+    board : Board
+        From :func:`~displace.lattice.board.compile_board`.
+    metric : str
+        ``moves`` (default), ``steps`` or ``path``.
+    start : int or state of poses, optional
+        Where to start instead of the riddle's start (a hint after a partial
+        solution).  Give the poses (riddle order) when the moves must name the
+        very pieces standing there: a packed state does not tell interchangeable
+        pieces apart (they are then named in the order of ``board.pieces``).
+    budget, cancel, progress
+        As for the searches of :mod:`displace.search`; a node is one expansion.
+
+    Examples
+    --------
+    >>> from displace.riddle.io import load
+    >>> from displace.lattice.board import compile_board
+    >>> from displace.lattice.tiles import tile_riddle
+    >>> res = solve(compile_board(tile_riddle("123456708")))
+    >>> res.cost, res.method, [str(m) for m in res.moves]
+    (1, 'bidirectional', ['T8 -x 1'])
+    >>> unsolvable = solve(compile_board(tile_riddle("213450", "123450", columns=3)))
+    >>> unsolvable.proof, unsolvable.cluster   # two tiles swapped on a 3×2 board: 6!/2 states
+    ('lattice-exhausted', 360)
+    """
+    check_metric(metric)
+    corners = None
+    if start is None:
+        start = board.start
+    elif not isinstance(start, int):
+        corners = board.corners_of(start)
+        if corners is None:
+            raise ValueError("the start state is off the lattice")
+        start = board.key(corners)
+    meter = _Meter(budget, cancel, progress)
+    level = _Level(successor_function(board, metric), meter)
+    method = "bidirectional" if board.goal_key is not None else "breadth-first"
+    try:
+        if board.goal_key is not None:
+            path, cluster = _bidirectional(level, start, board.goal_key)
+        else:
+            path, cluster = _forward(level, board, start)
+    except _Stop as stop:
+        return LatticeResult(SearchStatus.GAVE_UP, metric, method, stats=meter.stats(stop.reason))
+    except KeyboardInterrupt:
+        return LatticeResult(SearchStatus.GAVE_UP, metric, method, stats=meter.stats(Reason.INTERRUPTED))
+    if path is None:
+        return LatticeResult(
+            SearchStatus.EXHAUSTED, metric, method, stats=meter.stats(Reason.EXHAUSTED), cluster=cluster
+        )
+    moves = tuple(moves_along(board, path, metric, corners))
+    return LatticeResult(
+        SearchStatus.SOLVED,
+        metric,
+        method,
+        cost=len(path) - 1,
+        states=tuple(path),
+        moves=moves,
+        stats=meter.stats(Reason.GOAL),
+    )
+
+
+def _forward(level: _Level, board: Board, start: int) -> tuple[list[int] | None, int]:
+    """Breadth-first against the set of goal states: the path, or the cluster's size."""
+    # with no goal possible, no state is one: explore the cluster to its end
+    goal_test = (board.goal_mask, board.goal_value) if board.goal_possible else (0, -1)
+    parent = {start: start}
+    if board.is_goal(start):
+        return [start], 1
+    frontier = [start]
+    while frontier:
+        frontier, goal = level.expand(frontier, parent, goal=goal_test)
+        level.distinct = 0
+        level.meter.tally.distinct = len(parent)
+        if goal is not None:
+            return _chain(parent, goal)[::-1], len(parent)
+    return None, len(parent)
+
+
+def _bidirectional(level: _Level, start: int, goal: int) -> tuple[list[int] | None, int]:
+    """Breadth-first from both ends, a level at a time on the side with the smaller frontier.
+
+    Relies on every move having its reverse (the backward side expands with the
+    same successors).  The first state generated on one side that the other side
+    has already reached closes a shortest path: while no state is on both sides,
+    a shortest path is longer than the two depths together, so the state the
+    expanding side reaches at its new depth lies on the other side's deepest level.
+    """
+    fwd, bwd = {start: start}, {goal: goal}
+    if start == goal:
+        return [start], 1
+    ff, bf = [start], [goal]
+    while ff and bf:
+        if len(ff) <= len(bf):
+            level.distinct = len(bwd)
+            ff, meet = level.expand(ff, fwd, other=bwd)
+        else:
+            level.distinct = len(fwd)
+            bf, meet = level.expand(bf, bwd, other=fwd)
+        level.meter.tally.distinct = len(fwd) + len(bwd)
+        if meet is not None:
+            return _chain(fwd, meet)[::-1] + _chain(bwd, meet)[1:], 0
+    return None, len(fwd) if not ff else len(bwd)
+
+
+def explore(
+    board: Board,
+    *,
+    metric: str = "moves",
+    start: int | None = None,
+    budget: Budget | None = None,
+    cancel: CancelFlag | None = None,
+    progress: Callable[[Stats], object] | None = None,
+) -> Cluster:
+    """The cluster of ``start`` (default: the riddle's start) and every state's distance to a goal.
+
+    Two breadth-first passes: forward from the start to collect the cluster and its
+    goal states, then from all goal states at once.  The second pass reaches every
+    state of the cluster because every move can be undone; it checks that it does
+    (a state missed would be a move without its reverse: a bug).
+
+    Examples
+    --------
+    >>> from displace.riddle.io import load
+    >>> from displace.lattice.board import compile_board
+    >>> c = explore(compile_board(load("puzzles/klotski")))
+    >>> len(c.states), len(c.goals), c.distance[c.start], c.radius
+    (25955, 964, 90, 101)
+    """
+    check_metric(metric)
+    start = board.start if start is None else start
+    meter = _Meter(budget, cancel, progress)
+    level = _Level(successor_function(board, metric), meter)
+    seen = {start: start}
+    frontier = [start]
+    order = [start]
+    try:
+        while frontier:
+            frontier, _ = level.expand(frontier, seen)
+            order.extend(frontier)
+        edges = level.generated
+        goals = [s for s in order if board.is_goal(s)]
+        distance = dict.fromkeys(goals, 0)
+        frontier, d = list(goals), 0
+        while frontier:
+            d += 1
+            frontier, _ = level.expand(frontier, distance)
+            for s in frontier:
+                distance[s] = d
+    except _Stop as stop:
+        return Cluster(
+            metric, start, tuple(order), (), {}, level.generated, False, meter.stats(stop.reason)
+        )
+    if goals and len(distance) != len(order):  # pragma: no cover - would be a bug
+        raise RuntimeError(
+            f"{len(order) - len(distance)} states of the cluster cannot reach a goal: "
+            "a move without its reverse"
+        )
+    meter.tally.distinct = len(order)
+    return Cluster(
+        metric,
+        start,
+        tuple(order),
+        tuple(goals),
+        MappingProxyType(distance),
+        edges,
+        True,
+        meter.stats(Reason.EXHAUSTED),
+    )
