@@ -52,7 +52,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 
 from ..motion.lattice import riddle_lattice
-from ..riddle.pose import Pose
+from ..riddle.pose import Pose, fold_angle
 from ..riddle.riddle import Piece, Riddle, Target
 from .cells import Cell, is_rectilinear, polygon_cells, to_units
 
@@ -413,7 +413,7 @@ def _lattice(riddle: Riddle) -> tuple[float, float] | None:
 def _holds(piece: Piece, target: Target, eps: float) -> bool:
     """Whether a piece that never moves stands on its target (as ``Riddle.is_solved`` judges)."""
     (ax, ay), (tx, ty) = piece.anchor, target.anchor
-    turned = target.angle is not None and abs(_angle_gap(piece.angle, target.angle)) > 1e-6
+    turned = target.angle is not None and abs(fold_angle(piece.angle - target.angle)) > 1e-6
     return abs(ax - tx) <= eps and abs(ay - ty) <= eps and not turned
 
 
@@ -476,7 +476,7 @@ def compile_board(riddle: Riddle) -> Board:
         t = targets.get(p.id)
         target = None
         if t is not None:
-            if t.angle is not None and abs(_angle_gap(p.angle, t.angle)) > 1e-6:
+            if t.angle is not None and abs(fold_angle(p.angle - t.angle)) > 1e-6:
                 angle_ok = False
             tc = to_units(
                 [(t.anchor[0] + corner[0], t.anchor[1] + corner[1])],
@@ -533,11 +533,6 @@ def compile_board(riddle: Riddle) -> Board:
 
 def _axes(p: Piece) -> str:
     return "xy" if {"x", "y"} <= p.moves else ("x" if "x" in p.moves else "y")
-
-
-def _angle_gap(a: float, b: float) -> float:
-    d = (a - b) % 360.0
-    return d - 360.0 if d > 180.0 else d
 
 
 def _reach(free: set[Cell], shape: frozenset[Cell], axes: str, starts: list[Cell]) -> set[Cell]:
