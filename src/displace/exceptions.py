@@ -20,6 +20,7 @@ functions do.
     ├── GeneratorError         (RuntimeError) a riddle generator could not build what was asked
     ├── VerificationError                    a solution failed independent verification
     ├── RendererNotAvailable   (ImportError) Pillow or matplotlib is not installed
+    ├── ReaderNotAvailable     (ImportError) svgelements (reading SVG) is not installed
     └── FFmpegError            (RuntimeError) ffmpeg failed
         └── FFmpegNotFound                   ffmpeg is not on the PATH
 
@@ -42,6 +43,7 @@ __all__ = [
     "GeneratorError",
     "IllegalMoveError",
     "InvalidMoveError",
+    "ReaderNotAvailable",
     "RendererNotAvailable",
     "RiddleFormatError",
     "UnknownNameError",
@@ -104,6 +106,10 @@ class VerificationError(DisplaceError):
 
 class RendererNotAvailable(DisplaceError, ImportError):
     """An output needs an optional library: ``pip install 'displace[render]'``."""
+
+
+class ReaderNotAvailable(DisplaceError, ImportError):
+    """An input format needs an optional library: ``pip install 'displace[svg]'``."""
 
 
 class FFmpegError(DisplaceError, RuntimeError):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import threading
 
 import pytest
-import displace
 from lattice_cases import notched_riddle
 
+import displace
 from displace.lattice.tiles import tile_riddle
 from displace.motion.sliding_blocks import LATTICE_MODEL
 from displace.planners.auto import Auto

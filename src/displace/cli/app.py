@@ -128,7 +128,7 @@ def draw_solution(
         say.print("[yellow]no solution to draw[/yellow]")
         return
     held = write_or_exit(lambda: write_solution(path, riddle, solution, **options))
-    if path.suffix.lower() in ANIMATION_SUFFIXES:
+    if path.suffix.lower() in ANIMATION_SUFFIXES or options.get("animated"):
         say.print(f"wrote {path} ({held})")
     else:
         say.print(f"wrote {path}")

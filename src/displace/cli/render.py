@@ -25,7 +25,9 @@ def render(
     output: Annotated[
         Path,
         typer.Option(
-            "-o", "--output", help="Animation (.gif, .mp4) or picture (.png, .svg, .pdf)."
+            "-o",
+            "--output",
+            help="Animation (.gif, .mp4; .svg with --animate) or picture (.png, .svg, .pdf).",
         ),
     ],
     width: Annotated[
@@ -46,19 +48,27 @@ def render(
     palette: Annotated[
         str, typer.Option(help="thesis (default) or cb (colour-blind safe).")
     ] = "thesis",
+    animate: Annotated[
+        bool,
+        typer.Option(
+            "--animate", help="With -o out.svg: an animated SVG (plays in a browser) instead."
+        ),
+    ] = False,
 ) -> None:
-    """Draw a solution: an animation (.gif; .mp4 where ffmpeg is installed) or one picture.
+    """Draw a solution: an animation (.gif, .svg with --animate; .mp4 with ffmpeg) or one picture.
 
     The picture shows each piece's anchor trajectory, faint ghosts of the moved
     pieces' poses and the move numbers; with --step K, the riddle after K moves.
     """
     from ..render.drawing import resolve_palette
-    from ..render.output import ANIMATION_SUFFIXES, PICTURE_SUFFIXES
+    from ..render.output import ANIMATION_CHOICES, ANIMATION_SUFFIXES, PICTURE_SUFFIXES
 
     check_names(palette=lambda: resolve_palette(palette))
     suffixes = ANIMATION_SUFFIXES + PICTURE_SUFFIXES
     if output.suffix.lower() not in suffixes:
         raise fail(f"{output}: choose a {', '.join(suffixes)} file name")
+    if animate and output.suffix.lower() not in ANIMATION_CHOICES:
+        raise fail(f"{output}: an animation is a {', '.join(ANIMATION_CHOICES)} file")
     r = load_or_exit(riddle, show_warnings=False)
     sol = load_solution_or_exit(solution)
     try:
@@ -70,5 +80,5 @@ def render(
         raise fail(f"--step {step}: the solution has {len(sol.moves)} moves")
     draw_solution(
         output, r, sol, step=step, width=width, fps=fps, seconds_per_move=seconds_per_move,
-        hold=hold, palette=palette,
+        hold=hold, palette=palette, animated=animate,
     )  # fmt: skip

@@ -1,14 +1,12 @@
-"""``displace list``, ``validate`` and ``export``: the riddle files themselves."""
+"""``displace list`` and ``validate``: the riddle files themselves (``export``: :mod:`.convert`)."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from .app import RiddleArg, app, console, load_or_exit
+from .app import app, console
 
 
 @app.command("list")
@@ -56,21 +54,3 @@ def validate(
             )
     if bad:
         raise typer.Exit(2)
-
-
-@app.command()
-def export(
-    name: RiddleArg,
-    output: Annotated[
-        Path | None, typer.Option("-o", "--output", help="Write here instead of stdout.")
-    ] = None,
-) -> None:
-    """Print (or write) the riddle file of a bundled riddle or any riddle file."""
-    from ..riddle.io import dumps
-
-    text = dumps(load_or_exit(name, show_warnings=False))
-    if output is None:
-        sys.stdout.write(text)
-    else:
-        output.write_text(text, encoding="utf-8")
-        console(stderr=True).print(f"wrote {output}")

@@ -43,7 +43,9 @@ def solve(
     cleanup: Annotated[bool, typer.Option(help="Shorten a found solution (re-verified).")] = True,
     animate: Annotated[
         Path | None,
-        typer.Option(help="Write an animation of the solution: .gif (or .mp4 with ffmpeg)."),
+        typer.Option(
+            help="Write an animation of the solution: .gif, .svg (SMIL) or .mp4 (with ffmpeg)."
+        ),
     ] = None,
     picture: Annotated[
         Path | None,
@@ -58,7 +60,7 @@ def solve(
     from .. import solve as run
     from ..planners.heuristics import get_heuristic
     from ..planners.registry import get_planner
-    from ..render.output import ANIMATION_SUFFIXES, PICTURE_SUFFIXES
+    from ..render.output import ANIMATION_CHOICES, PICTURE_SUFFIXES
     from ..search import Budget, get
 
     lookups: dict[str, Any] = {"planner": lambda: get_planner(planner)}
@@ -67,8 +69,8 @@ def solve(
     if heuristic is not None:
         lookups["heuristic"] = lambda: get_heuristic(heuristic)
     check_names(**lookups)
-    if animate is not None and animate.suffix.lower() not in ANIMATION_SUFFIXES:
-        raise fail(f"{animate}: an animation is a .gif or .mp4 file")
+    if animate is not None and animate.suffix.lower() not in ANIMATION_CHOICES:
+        raise fail(f"{animate}: an animation is a {', '.join(ANIMATION_CHOICES)} file")
     if picture is not None and picture.suffix.lower() not in PICTURE_SUFFIXES:
         raise fail(f"{picture}: a picture is a .png, .svg or .pdf file")
     r = load_or_exit(riddle)
@@ -96,8 +98,10 @@ def solve(
         print_solution(r, sol)
         if output is not None:
             console().print(f"wrote {output}")
-    for path in (p for p in (animate, picture) if p is not None):
-        draw_solution(path, r, sol, quiet=as_json)
+    for path, animated in ((animate, True), (picture, False)):
+        if path is None:
+            continue
+        draw_solution(path, r, sol, quiet=as_json, animated=animated)
         if not sol:
             break  # "no solution to draw" is said once
     raise typer.Exit(EXIT[sol.status])

@@ -4,6 +4,8 @@ It knows nothing about riddles or search.  Modules by what they hold:
 
 * :mod:`.rigid` — the one rigid motion (turn about a point, then translate; exact at quarter turns);
 * :mod:`.polygon`, :mod:`.shape` — polygons and unions of convex parts;
+* :mod:`.congruence`, :mod:`.curves` — the rigid motion carrying one polygon onto
+  another; Bézier curves and arcs as vertices within a chord error;
 * :mod:`.decompose`, :mod:`.constructive`, :mod:`.outlines` — convex parts, hulls,
   Minkowski sums, edge lines; outlines of rings, half discs and unions of boxes;
 * :mod:`.predicates`, :mod:`.measurement` — overlap tests; distances and depths;

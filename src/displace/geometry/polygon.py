@@ -7,6 +7,7 @@ wraps a normalised, read-only copy (CCW, no repeated or collinear vertices).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -18,8 +19,10 @@ __all__ = [
     "Polygon",
     "area",
     "as_points",
+    "axis_rectangle",
     "bounds",
     "centroid",
+    "collinear",
     "first_self_intersection",
     "is_convex",
     "long_edge_directions",
@@ -113,6 +116,27 @@ def centroid(points: ArrayLike) -> Points:
     return readonly(origin + c)
 
 
+def collinear(points: ArrayLike, rel: float = 1e-9) -> bool:
+    """Whether every vertex lies within ``rel`` × the extent of one line (no area at all).
+
+    The line runs through the first vertex and the vertex farthest from it.  A
+    bow-tie has zero signed area but is not collinear.
+
+    Examples
+    --------
+    >>> collinear([(0, 0), (1, 1), (3, 3)]), collinear([(0, 0), (2, 2), (2, 0), (0, 2)])
+    (True, False)
+    """
+    p = as_points(points)
+    rel_p = p - p[0]
+    far = rel_p[int(np.argmax((rel_p**2).sum(axis=1)))]
+    norm = math.hypot(float(far[0]), float(far[1]))
+    if norm == 0.0:
+        return True
+    off = np.abs(rel_p[:, 0] * far[1] - rel_p[:, 1] * far[0]) / norm
+    return bool(off.max() <= rel * norm)
+
+
 def long_edge_directions(points: ArrayLike, fraction: float = 0.5) -> Points:
     """Directions (degrees, as ``atan2``) of the edges at least ``fraction`` of the longest.
 
@@ -141,6 +165,33 @@ def bounds(points: ArrayLike) -> tuple[float, float, float, float]:
     p = as_points(points)
     lo, hi = p.min(axis=0), p.max(axis=0)
     return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
+
+
+def axis_rectangle(points: Sequence[tuple[float, float]]) -> tuple[float, float, float, float] | None:
+    """``(xmin, xmax, ymin, ymax)`` if the four vertices make an axis-aligned rectangle, else ``None``.
+
+    Exact comparison: the corners must share their coordinates exactly (grid
+    riddles do), and consecutive vertices must share one (no bow-tie order).
+
+    Examples
+    --------
+    >>> axis_rectangle([(0, 0), (2, 0), (2, 1), (0, 1)])
+    (0, 2, 0, 1)
+    >>> axis_rectangle([(0, 0), (2, 1), (2, 0), (0, 1)]) is None   # a bow-tie
+    True
+    """
+    if len(points) != 4:
+        return None
+    xs = sorted({x for x, _ in points})
+    ys = sorted({y for _, y in points})
+    if len(xs) != 2 or len(ys) != 2:
+        return None
+    if {(x, y) for x, y in points} != {(x, y) for x in xs for y in ys}:
+        return None
+    for (ax, ay), (bx, by) in zip(points, [*points[1:], points[0]], strict=True):
+        if ax != bx and ay != by:
+            return None
+    return xs[0], xs[1], ys[0], ys[1]
 
 
 def is_convex(points: ArrayLike, eps: float = 0.0) -> bool:

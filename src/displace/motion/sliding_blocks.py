@@ -27,10 +27,11 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Sequence
+from collections.abc import Hashable
 from fractions import Fraction
 
 from ..exceptions import UnsupportedRiddleError
+from ..geometry.polygon import axis_rectangle
 from ..riddle.pose import Pose
 from ..riddle.riddle import Riddle
 from .keys import StateKey
@@ -52,32 +53,15 @@ Point = tuple[float, float]
 Box = tuple[int, int, int, int]  # x0, x1, y0, y1 in lattice units
 
 
-def _rectangle(polygon: Sequence[Point]) -> tuple[float, float, float, float] | None:
-    """``(xmin, xmax, ymin, ymax)`` if ``polygon`` is an axis-aligned rectangle, else ``None``."""
-    if len(polygon) != 4:
-        return None
-    xs = sorted({x for x, _ in polygon})
-    ys = sorted({y for _, y in polygon})
-    if len(xs) != 2 or len(ys) != 2:
-        return None
-    if {(x, y) for x, y in polygon} != {(x, y) for x in xs for y in ys}:
-        return None
-    # consecutive vertices must share a coordinate (no "bow-tie" order)
-    for (ax, ay), (bx, by) in zip(polygon, [*polygon[1:], polygon[0]], strict=True):
-        if ax != bx and ay != by:
-            return None
-    return xs[0], xs[1], ys[0], ys[1]
-
-
 def qualifies(riddle: Riddle) -> str | None:
     """``None`` if the riddle is a sliding-block riddle this generator handles, else why not."""
-    if _rectangle(riddle.border) is None:
+    if axis_rectangle(riddle.border) is None:
         return "the border is not an axis-aligned rectangle"
     for w in riddle.walls:
-        if _rectangle(w.polygon) is None:
+        if axis_rectangle(w.polygon) is None:
             return f"wall {w.id!r} is not an axis-aligned rectangle"
     for p in riddle.pieces:
-        if _rectangle(p.polygon) is None:
+        if axis_rectangle(p.polygon) is None:
             return f"piece {p.id!r} is not an axis-aligned rectangle"
         if p.moves - {"x", "y"}:
             return f"piece {p.id!r} may move other than along x and y"
@@ -117,19 +101,19 @@ class SlidingBlockGenerator(MoveGenerator):
         assert self.lattice is not None
         gx, gy = self.lattice
         self.gx, self.gy = gx, gy
-        bx0, bx1, by0, by1 = _rectangle(r.border)  # type: ignore[misc]
+        bx0, bx1, by0, by1 = axis_rectangle(r.border)  # type: ignore[misc]
         self._ox, self._oy = bx0, by0  # the lattice origin: the border's lower-left corner
         self._width = self._units(bx1 - bx0, gx)
         self._height = self._units(by1 - by0, gy)
         self._walls: list[Box] = []
         for w in r.walls:
-            x0, x1, y0, y1 = _rectangle(w.polygon)  # type: ignore[misc]
+            x0, x1, y0, y1 = axis_rectangle(w.polygon)  # type: ignore[misc]
             self._walls.append(self._box(x0, x1, y0, y1))
         # per piece: its box relative to its anchor, in world units, and its size in cells
         self._offset: list[tuple[float, float]] = []
         self._size: list[tuple[int, int]] = []
         for p in r.pieces:
-            x0, x1, y0, y1 = _rectangle(p.polygon)  # type: ignore[misc]
+            x0, x1, y0, y1 = axis_rectangle(p.polygon)  # type: ignore[misc]
             self._offset.append((x0 - p.anchor[0] - bx0, y0 - p.anchor[1] - by0))
             self._size.append((self._units(x1 - x0, gx), self._units(y1 - y0, gy)))
         self._slides = [

@@ -61,6 +61,7 @@ class Item:
     dotted: bool = False
     size: float = 13.0  # font size (text, label) or radius (dot, anchor) in pixels
     box: bool = False  # text: drawn in a white box with a thin black outline
+    attrs: tuple[tuple[str, str], ...] = ()  # extra SVG attributes (id, data-*); others ignore them
 
 
 @dataclass(frozen=True, slots=True)

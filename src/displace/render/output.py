@@ -1,8 +1,9 @@
 """The one output dispatch: a drawing or a solution written to a file, chosen by its suffix.
 
 :func:`write_picture` writes any drawing as ``.png``, ``.svg`` or ``.pdf``;
-:func:`write_solution` writes a solution as an animation (``.gif``, ``.mp4``) or one
-picture (its trajectories and ghosts, or the riddle after a number of moves).
+:func:`write_solution` writes a solution as an animation (``.gif``, ``.mp4``, or
+``.svg`` with ``animated=True``: SMIL that plays in a browser) or one picture (its
+trajectories and ghosts, or the riddle after a number of moves).
 
 Examples
 --------
@@ -25,10 +26,18 @@ from ..riddle.riddle import Riddle
 from .drawing import Drawing, riddle_drawing
 from .palette import Palette
 
-__all__ = ["ANIMATION_SUFFIXES", "PICTURE_SUFFIXES", "write_picture", "write_solution"]
+__all__ = [
+    "ANIMATION_CHOICES",
+    "ANIMATION_SUFFIXES",
+    "PICTURE_SUFFIXES",
+    "write_picture",
+    "write_solution",
+]
 
 PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
 ANIMATION_SUFFIXES = (".gif", ".mp4")
+#: every suffix an animation can have: an ``.svg`` is one when asked (``animated=True``)
+ANIMATION_CHOICES = (*ANIMATION_SUFFIXES, ".svg")
 
 
 def write_picture(drawing: Drawing, path: str | Path, *, width: int = 800) -> None:
@@ -61,8 +70,12 @@ def write_solution(
     seconds_per_move: float = 1.0,
     hold: float = 1.0,
     palette: str | Palette = "thesis",
+    animated: bool = False,
 ) -> str:
     """Write ``solution`` as an animation or a picture (by the suffix); return what it holds, in words.
+
+    ``animated`` makes an ``.svg`` file an animation (:mod:`.svg_animation`) instead of
+    a picture.
 
     A picture shows each piece's anchor trajectory, ghosts of the moved pieces and
     the move numbers; with ``step`` it is the riddle after that many moves.
@@ -80,6 +93,16 @@ def write_solution(
     '2 moves'
     """
     suffix = Path(path).suffix.lower()
+    if animated and suffix == ".svg":
+        from .svg_animation import write_svg_animation
+
+        seconds = write_svg_animation(
+            path, riddle, solution, width=width or 640, seconds_per_move=seconds_per_move,
+            hold=hold, palette=palette,
+        )  # fmt: skip
+        return f"{len(solution.moves)} moves, an animated SVG of {seconds:g} s"
+    if animated and suffix not in ANIMATION_CHOICES:
+        raise UnknownNameError(f"{path}: an animation is a {', '.join(ANIMATION_CHOICES)} file")
     if suffix in ANIMATION_SUFFIXES:
         from .animate import write_animation
 

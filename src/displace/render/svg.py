@@ -27,6 +27,7 @@ from .drawing import POLYGON_KINDS, Drawing, Item, riddle_drawing
 __all__ = ["Picture", "drawing_svg", "register_notebook_reprs", "riddle_svg"]
 
 _CAPTION = 22  # pixels of the caption band
+INKSCAPE = "http://www.inkscape.org/namespaces/inkscape"
 
 
 def riddle_svg(
@@ -40,8 +41,37 @@ def riddle_svg(
     return drawing_svg(riddle_drawing(riddle, state, palette=palette), width=width)
 
 
-def drawing_svg(drawing: Drawing, *, width: int = 800) -> str:
-    """Any drawing as an SVG document ``width`` pixels wide."""
+def drawing_svg(
+    drawing: Drawing,
+    *,
+    width: int = 800,
+    digits: int = 6,
+    title: str = "",
+    description: str = "",
+    attrs: Sequence[tuple[str, str]] = (),
+) -> str:
+    """Any drawing as an SVG document ``width`` pixels wide.
+
+    ``digits``: significant digits of the vertices; ``title`` and ``description`` become
+    the document's ``<title>`` and ``<desc>``; ``attrs`` are extra attributes of the root.
+    """
+    out, unit = _head(drawing, width, title=title, description=description, attrs=attrs)
+    for item in drawing.items:
+        out.append(_item(item, unit, drawing.palette.fill_opacity, digits))
+    out.append("</g>")
+    out += _tail(drawing, unit)
+    return "\n".join(s for s in out if s) + "\n"
+
+
+def _head(
+    drawing: Drawing,
+    width: int,
+    *,
+    title: str = "",
+    description: str = "",
+    attrs: Sequence[tuple[str, str]] = (),
+) -> tuple[list[str], float]:
+    """The root element, background and the group that flips y (world units, y up); the pixel size."""
     x0, y0, x1, y1 = drawing.bounds
     margin = 0.06 * max(x1 - x0, y1 - y0)
     x0, y0, x1, y1 = x0 - margin, y0 - margin, x1 + margin, y1 + margin
@@ -49,34 +79,58 @@ def drawing_svg(drawing: Drawing, *, width: int = 800) -> str:
     unit = w / width  # world units per pixel
     band = _CAPTION * unit if drawing.caption else 0.0
     height = max(1, round(width * h / w)) + (_CAPTION if drawing.caption else 0)
+    used = [k for i in drawing.items for k, _ in i.attrs] + [k for k, _ in attrs]
+    inkscape = any(k.startswith("inkscape:") for k in used)
+    extra = (f' xmlns:inkscape="{INKSCAPE}"' if inkscape else "") + _attrs(attrs)
     out = [
-        f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+        f'<svg xmlns="http://www.w3.org/2000/svg"{extra} width="{width}" height="{height}" '
         f'viewBox="{_n(x0)} {_n(-y1)} {_n(w)} {_n(h + band)}">',
+        f"<title>{escape(title)}</title>" if title else "",
+        f"<desc>{escape(description)}</desc>" if description else "",
         f'<rect x="{_n(x0)}" y="{_n(-y1)}" width="{_n(w)}" height="{_n(h + band)}" '
         f'fill="{drawing.palette.background}"/>',
         '<g transform="scale(1,-1)">',
     ]
-    for item in drawing.items:
-        out.append(_item(item, unit, drawing.palette.fill_opacity))
-    out.append("</g>")
-    out += [_text(i, unit) for i in drawing.items if i.kind in ("label", "text")]
+    return out, unit
+
+
+def _tail(drawing: Drawing, unit: float) -> list[str]:
+    """The labels and texts (upright, so outside the flipped group) and the caption."""
+    out = [_text(i, unit) for i in drawing.items if i.kind in ("label", "text")]
     if drawing.caption:
-        out.append(
-            f'<text class="caption" x="{_n(x0 + 8 * unit)}" y="{_n(-y0 + band - 7 * unit)}" '
-            f'font-family="sans-serif" font-size="{_n(13 * unit)}" fill="#000000">'
-            f"{escape(drawing.caption)}</text>"
-        )
+        out.append(_caption(drawing, escape(drawing.caption), unit))
     out.append("</svg>")
-    return "\n".join(s for s in out if s) + "\n"
+    return out
 
 
-def _n(v: float) -> str:
-    s = f"{v:.6g}"
+def _caption(drawing: Drawing, text: str, unit: float) -> str:
+    """Caption text (already escaped) in the band under the drawing."""
+    x0, y0, x1, y1 = drawing.bounds
+    margin = 0.06 * max(x1 - x0, y1 - y0)
+    return (
+        f'<text class="caption" x="{_n(x0 - margin + 8 * unit)}" '
+        f'y="{_n(-(y0 - margin) + _CAPTION * unit - 7 * unit)}" '
+        f'font-family="sans-serif" font-size="{_n(13 * unit)}" fill="#000000">{text}</text>'
+    )
+
+
+def _attrs(pairs: Sequence[tuple[str, str]]) -> str:
+    """`` name="value"`` for each pair, the values escaped for an attribute."""
+    return "".join(f' {k}="{_escape_attr(v)}"' for k, v in pairs)
+
+
+def _escape_attr(value: str) -> str:
+    """``value`` escaped to stand between double quotes in XML."""
+    return escape(value, {'"': "&quot;"})
+
+
+def _n(v: float, digits: int = 6) -> str:
+    s = f"{v:.{digits}g}"
     return "0" if s == "-0" else s
 
 
-def _points(item: Item) -> str:
-    return " ".join(f"{_n(x)},{_n(y)}" for x, y in item.points)
+def _points(item: Item, digits: int = 6) -> str:
+    return " ".join(f"{_n(x, digits)},{_n(y, digits)}" for x, y in item.points)
 
 
 def _stroke(item: Item, unit: float) -> str:
@@ -90,25 +144,28 @@ def _stroke(item: Item, unit: float) -> str:
     return s
 
 
-def _item(item: Item, unit: float, opacity: float) -> str:
+def _item(item: Item, unit: float, opacity: float, digits: int = 6) -> str:
     if item.kind in ("label", "text"):
         return ""
     if item.kind == "anchor":
         (x, y), r = item.points[0], item.size * unit
         return (
-            f'<path d="M{_n(x - r)},{_n(y)}H{_n(x + r)}M{_n(x)},{_n(y - r)}V{_n(y + r)}" '
+            f'<path{_attrs(item.attrs)} d="M{_n(x - r, digits)},{_n(y, digits)}'
+            f'H{_n(x + r, digits)}M{_n(x, digits)},{_n(y - r, digits)}V{_n(y + r, digits)}" '
             f'stroke="{item.stroke}" stroke-width="{_n(1.5 * unit)}"/>'
         )
     if item.kind == "dot":
         (x, y), r = item.points[0], item.size * unit
         op = "" if item.opacity is None else f' fill-opacity="{_n(item.opacity)}"'
         return (
-            f'<circle class="dot" cx="{_n(x)}" cy="{_n(y)}" r="{_n(r)}" '
+            f'<circle class="dot"{_attrs(item.attrs)} cx="{_n(x, digits)}" cy="{_n(y, digits)}" '
+            f'r="{_n(r)}" '
             f'fill="{item.fill or item.stroke}"{op}/>'
         )
     if item.kind == "line":
         return (
-            f'<polyline class="line" points="{_points(item)}" fill="none" {_stroke(item, unit)} '
+            f'<polyline class="line"{_attrs(item.attrs)} points="{_points(item, digits)}" fill="none" '
+            f"{_stroke(item, unit)} "
             f'stroke-linejoin="round" stroke-linecap="round"/>'
         )
     assert item.kind in POLYGON_KINDS, item.kind
@@ -117,7 +174,8 @@ def _item(item: Item, unit: float, opacity: float) -> str:
         op = item.opacity if item.opacity is not None else (1.0 if item.kind == "wall" else opacity)
         fill = f'{item.fill}" fill-opacity="{_n(op)}'
     return (
-        f'<polygon class="{item.kind}" points="{_points(item)}" fill="{fill}" '
+        f'<polygon class="{item.kind}"{_attrs(item.attrs)} points="{_points(item, digits)}" '
+        f'fill="{fill}" '
         f'{_stroke(item, unit)} stroke-linejoin="round"/>'
     )
 

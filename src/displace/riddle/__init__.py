@@ -6,7 +6,9 @@
 * :mod:`.format` — the ``displace-riddle/1`` document (pydantic models, JSON Schema);
 * :mod:`.io` — ``load``/``loads``/``dumps`` and the bundled riddles (``bundled/``);
 * :mod:`.validation` — every problem of a document, one checker per element;
-* :mod:`.problems`, :mod:`.jsontext` — a validation finding; readable JSON text.
+* :mod:`.problems`, :mod:`.jsontext` — a validation finding; readable JSON text;
+* :mod:`.svg_reader` (with :mod:`.svg_outlines`, :mod:`.colour_roles`), :mod:`.grid` —
+  riddles drawn in SVG and typed as grids of characters (``.svg`` and ``.txt`` files).
 
 The package itself imports nothing (pydantic loads only when a file is read).
 """

@@ -1,7 +1,9 @@
 """Reading and writing riddle files, and the bundled riddle library.
 
 Anything that takes a riddle takes either a file path or the name of a bundled
-riddle (``thesis/obstacles-8``); :func:`load` decides which.
+riddle (``thesis/obstacles-8``); :func:`load` decides which.  A file is read by its
+suffix: ``.svg`` a drawing (:mod:`.svg_reader`, thesis colours), ``.txt`` a grid of
+characters (:mod:`.grid`), anything else the ``displace-riddle/1`` JSON format.
 
 Examples
 --------
@@ -81,6 +83,8 @@ def read_problems(source: str | Path) -> tuple[Riddle | None, list[Problem]]:
             return None, [
                 Problem("error", "", f"file is {size} bytes; the limit is {MAX_FILE_BYTES} bytes")
             ]
+        if path.suffix.lower() == ".svg":
+            return _from_svg(path)
         try:
             text = path.read_text(encoding="utf-8")
         except UnicodeDecodeError as exc:
@@ -89,7 +93,23 @@ def read_problems(source: str | Path) -> tuple[Riddle | None, list[Problem]]:
             ]
         except OSError as exc:
             return None, [Problem("error", "", f"cannot read the file: {exc.strerror}")]
+        if path.suffix.lower() == ".txt":
+            from .grid import read_grid
+
+            return read_grid(text, name=path.stem)
     return _from_text(text)
+
+
+def _from_svg(path: Path) -> tuple[Riddle | None, list[Problem]]:
+    """A drawing read with the default options (``displace import svg`` has the others)."""
+    from ..exceptions import ReaderNotAvailable
+    from .svg_reader import read_svg
+
+    try:
+        reading = read_svg(path)
+    except ReaderNotAvailable as exc:
+        return None, [Problem("error", "", str(exc))]
+    return reading.riddle, list(reading.problems)
 
 
 def _from_text(text: str) -> tuple[Riddle | None, list[Problem]]:

@@ -1,0 +1,131 @@
+"""The outline of one SVG shape as a polygon: curves flattened within a chord error.
+
+:func:`outline_points` takes a shape parsed by svgelements (``path``, ``rect`` with or
+without rounded corners, ``circle``, ``ellipse``, ``polygon``, ``polyline``, ``line``),
+whose segments svgelements has already carried through every transform, and returns
+its closed outline as vertices.  Lines are kept; Bézier curves and elliptical arcs
+are flattened within the chord error by :mod:`displace.geometry.curves` (an arc's
+steps by its larger radius).
+
+A shape is refused (:class:`OutlineError`, with the reason a person can act on) when it
+is not one closed outline: an open path or polyline, a line, or several outlines in
+one element (a compound path, a hole).
+
+Examples
+--------
+>>> import svgelements
+>>> outline_points(svgelements.Rect(0, 0, 4, 2), chord_error=0.01)
+[(0.0, 0.0), (4.0, 0.0), (4.0, 2.0), (0.0, 2.0)]
+>>> len(outline_points(svgelements.Circle(0, 0, 10), chord_error=0.01))   # 4 arcs of 18 steps
+72
+>>> outline_points(svgelements.Path("M0,0 L4,0 L4,2"), chord_error=0.01)
+Traceback (most recent call last):
+...
+displace.riddle.svg_outlines.OutlineError: open path: it ends at (4, 2), not where it starts at (0, 0); close it (Z)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from ..exceptions import DisplaceError
+from ..geometry.curves import arc_steps, flatten_cubic, flatten_quadratic
+
+__all__ = ["OutlineError", "outline_points"]
+
+Point = tuple[float, float]
+
+_CLOSED = 1e-9  # an end this close to the start (relative to the shape's size) closes it
+
+
+class OutlineError(DisplaceError, ValueError):
+    """A shape that is not one closed outline; the message says why."""
+
+
+def outline_points(
+    shape: Any, chord_error: float, show: Callable[[Point], Point] | None = None
+) -> list[Point]:
+    """The closed outline of an svgelements shape, transformed, as vertices (no repeat).
+
+    ``show`` maps a point to the coordinates that messages print (default: as is).
+    """
+    import svgelements as se
+
+    subpaths: list[tuple[list[Point], bool]] = []
+    points: list[Point] = []
+    closed = False
+    for seg in shape.segments():
+        if isinstance(seg, se.Move):
+            if len(points) > 1:
+                subpaths.append((points, closed))
+            points, closed = [_pt(seg.end)], False
+            continue
+        if not points:
+            points = [_pt(seg.start)]
+        if isinstance(seg, se.Close):
+            closed = True
+            continue
+        if closed:  # drawing on after Z starts a new outline at the same point
+            subpaths.append((points, True))
+            points, closed = [points[0]], False
+        points += _flatten(seg, chord_error, se)
+    if len(points) > 1:
+        subpaths.append((points, closed))
+    if not subpaths:
+        raise OutlineError("empty shape (no outline)")
+    if len(subpaths) > 1:
+        raise OutlineError(
+            f"{len(subpaths)} separate outlines in one element (a compound path or a hole); "
+            "a piece, wall or border is one closed outline: break the path apart"
+        )
+    pts, closed = subpaths[0]
+    size = max(_extent(pts), 1e-300)
+    if not closed and math.dist(pts[0], pts[-1]) > _CLOSED * size:
+        if isinstance(shape, se.SimpleLine):
+            raise OutlineError("a line has no inside: draw a closed shape")
+        show = show or (lambda p: p)
+        ends = f"it ends at {_fmt(show(pts[-1]))}, not where it starts at {_fmt(show(pts[0]))}"
+        if isinstance(shape, se.Polyline):
+            raise OutlineError(f"open polyline: {ends}; repeat its first point or draw a polygon")
+        raise OutlineError(f"open path: {ends}; close it (Z)")
+    out = [p for k, p in enumerate(pts) if k == 0 or math.dist(p, pts[k - 1]) > _CLOSED * size]
+    while len(out) > 1 and math.dist(out[0], out[-1]) <= _CLOSED * size:
+        out.pop()
+    return out
+
+
+def _pt(p: Any) -> Point:
+    return (float(p[0]), float(p[1]))
+
+
+def _extent(pts: list[Point]) -> float:
+    xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+    return math.hypot(max(xs) - min(xs), max(ys) - min(ys))
+
+
+def _fmt(p: Point) -> str:
+    return f"({p[0]:.6g}, {p[1]:.6g})"
+
+
+def _flatten(seg: Any, err: float, se: Any) -> list[Point]:
+    """The vertices after the segment's start, up to and including its end."""
+    if isinstance(seg, se.Line):
+        return [_pt(seg.end)]
+    if isinstance(seg, se.CubicBezier):
+        return flatten_cubic(
+            _pt(seg.start), _pt(seg.control1), _pt(seg.control2), _pt(seg.end), err
+        )
+    if isinstance(seg, se.QuadraticBezier):
+        return flatten_quadratic(_pt(seg.start), _pt(seg.control), _pt(seg.end), err)
+    if isinstance(seg, se.Arc):
+        radius = max(abs(float(seg.rx)), abs(float(seg.ry)))
+        n = arc_steps(radius, math.degrees(float(seg.sweep)), err)
+        pts = np.asarray(seg.npoint(np.linspace(0.0, 1.0, n + 1)[1:]), dtype=float)
+        out = [(float(x), float(y)) for x, y in pts]
+        out[-1] = _pt(seg.end)
+        return out
+    raise OutlineError(f"unsupported path segment {type(seg).__name__}")  # pragma: no cover
