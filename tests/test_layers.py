@@ -25,6 +25,7 @@ LAYERS = {
     "riddle": 2,
     "motion": 3,
     "search": 4,
+    "cspace": 4,
     "lattice": 4.5,  # the sliding-block engine: packed states, its own searches
     "planners": 5,
     "verifier": 6,
@@ -40,7 +41,7 @@ LAYERS = {
 #: imports that the layer order allows but the design does not
 FORBIDDEN = {
     # the verifier replays with shapely, independent of what it checks
-    "verifier": {"geometry", "planners", "search", "lattice"},
+    "verifier": {"geometry", "planners", "search", "lattice", "cspace"},
     # generic search knows no riddles
     "search": {"geometry", "riddle", "motion"},
 }

@@ -23,6 +23,7 @@ import time
 from collections.abc import Sequence
 
 from .motion.moves import Move, Rotate, Translate
+from .motion.solution import replay_poses
 from .riddle.riddle import Riddle
 from .verifier import verify_moves
 
@@ -82,6 +83,9 @@ def clean_moves(
     """
 
     def valid(candidate: Sequence[Move]) -> bool:
+        # a candidate that no longer ends on the targets needs no sweeps to be refused
+        if not riddle.is_solved(replay_poses(riddle, candidate)[-1]):
+            return False
         return bool(verify_moves(riddle, candidate))
 
     best = list(moves)

@@ -51,7 +51,7 @@ def test_verify_bad_input(tmp_path):
     assert result.exit_code == 2 and "moves[0]" in result.output
 
 
-def test_unsolvable_exits_1_and_names_the_model(tmp_path):
+def test_unsolvable_exits_1_with_its_proof_and_exhausted_exits_3(tmp_path):
     doc = {
         "format": "displace-riddle/1",
         "name": "boxed",
@@ -69,9 +69,22 @@ def test_unsolvable_exits_1_and_names_the_model(tmp_path):
     }
     f = tmp_path / "boxed.json"
     f.write_text(json.dumps(doc))
-    result = runner.invoke(app, ["solve", str(f)])
+    out = tmp_path / "boxed.solution.json"
+    result = runner.invoke(app, ["solve", str(f), "-o", str(out)])
     assert result.exit_code == 1, result.output
-    assert "unsolvable" in result.output and "move model:" in result.output
+    assert "unsolvable" in result.output and "proof (translation-only)" in result.output
+    doc = json.loads(out.read_text())
+    assert doc["status"] == "unsolvable" and doc["proof"]["kind"] == "translation-only"
+    assert "M cannot turn" in doc["proof"]["detail"] and "proof" not in doc["stats"]
+    # fList proves nothing: it searches its moves to the end and says so
+    result = runner.invoke(app, ["solve", str(f), "--planner", "flist", "-o", str(out)])
+    assert result.exit_code == 3, result.output
+    assert "gave up" in result.output and "searched to the end" in result.output
+    assert "does not prove the riddle impossible" in result.output
+    assert "move model:" in result.output
+    doc = json.loads(out.read_text())
+    assert doc["status"] == "gave_up" and doc["stats"]["reason"] == "exhausted"
+    assert "proof" not in doc
 
 
 def test_limit_reached_exits_3():

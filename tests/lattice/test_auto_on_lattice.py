@@ -64,7 +64,7 @@ def test_unsolvable_with_the_lattice_proof():
     r = tile_riddle("213450", "123450", columns=3)  # a 3×2 board, two tiles swapped
     sol = displace.solve(r)
     assert sol.status == "unsolvable" and not sol.moves
-    assert sol.stats.proof["kind"] == "lattice-exhausted" and sol.stats.states == 360  # 6!/2
+    assert sol.stats.proof.kind == "lattice-exhausted" and sol.stats.states == 360  # 6!/2
     assert sol.model == LATTICE_MODEL.describe(r.rotation_step)
 
 

@@ -45,7 +45,8 @@ def test_planner_solves_thesis_riddle(planner, name):
     assert sol.stats.verified is True
     assert verify_solution(riddle, sol)
     assert sol.stats.planner == planner
-    assert sol.stats.expanded >= 1
+    # a search expanded nodes, or auto planned the one piece that moves (counterheuristic)
+    assert sol.stats.expanded >= 1 or sol.stats.search.startswith("one piece")
 
 
 @pytest.mark.parametrize("search", ["bfs", "dijkstra", "astar", "wastar", "greedy", "rta", "lrta"])

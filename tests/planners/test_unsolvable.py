@@ -1,4 +1,7 @@
-"""Riddles that cannot be solved come back unsolvable (or as warnings), never as a wrong answer."""
+"""Riddles that cannot be solved come back unsolvable with a proof (or as warnings), never as a wrong answer.
+
+A search that runs out of moves without a proof gives up with the reason "exhausted".
+"""
 
 from __future__ import annotations
 
@@ -35,9 +38,15 @@ def test_main_piece_wider_than_every_gap():
     # a wall across the box at x = 5..5.5 with a gap 1 high; the main piece is 1.5 x 1.5
     walls = [((5, 0), (5.5, 0), (5.5, 2.5), (5, 2.5)), ((5, 3.5), (5.5, 3.5), (5.5, 6), (5, 6))]
     main = ((1, 1), (2.5, 1), (2.5, 2.5), (1, 2.5))
-    sol = solve(loads(_riddle(walls, main, (8, 3))), budget=Budget(seconds=120))
+    riddle = loads(_riddle(walls, main, (8, 3)))
+    sol = solve(riddle, budget=Budget(seconds=120))
     assert sol.status == "unsolvable", sol.stats
-    assert sol.moves == () and "slides stop at" in sol.model
+    assert sol.moves == () and sol.stats.proof.kind == "translation-only"
+    assert sol.stats.expanded == 0  # proven before any search
+    # fList has no provers: its move model runs out, which proves nothing
+    sol = solve(riddle, planner="flist", budget=Budget(seconds=120))
+    assert sol.status == "gave_up" and sol.stats.reason == "exhausted", sol.stats
+    assert sol.stats.proof is None and "contact" in sol.model
 
 
 def test_rotation_does_not_help_a_square_through_a_narrow_gap():
@@ -47,7 +56,7 @@ def test_rotation_does_not_help_a_square_through_a_narrow_gap():
     doc["rotation_step"] = 45
     sol = solve(loads(json.dumps(doc)), budget=Budget(seconds=120))
     assert sol.status == "unsolvable", sol.stats
-    assert "45° steps" in sol.model
+    assert sol.stats.proof.kind == "disc-relaxation"
 
 
 def test_target_inside_a_wall_is_a_warning_and_unsolvable(tmp_path):
@@ -60,6 +69,7 @@ def test_target_inside_a_wall_is_a_warning_and_unsolvable(tmp_path):
     assert any(p.severity == "warning" and "never be reached" in p.message for p in problems)
     sol = solve(riddle, budget=Budget(seconds=120))
     assert sol.status == "unsolvable"
+    assert sol.stats.proof.kind == "blocked-target" and "wall W0" in sol.stats.proof.detail
 
 
 def test_boxed_in_main_piece():
@@ -76,7 +86,7 @@ def test_boxed_in_main_piece():
         budget=Budget(seconds=60),
     )
     assert sol.status == "unsolvable", sol.stats
-    assert sol.stats.expanded >= 1
+    assert sol.stats.proof.kind == "disc-relaxation"
 
 
 def test_budget_gives_up_with_statistics():
@@ -85,3 +95,23 @@ def test_budget_gives_up_with_statistics():
     sol = solve(load("thesis/counterheuristic"), planner="flist", budget=Budget(nodes=2))
     assert sol.status == "gave_up"
     assert sol.stats.reason == "nodes" and sol.stats.expanded <= 3
+
+
+def test_auto_exhausting_its_moves_without_a_proof_gives_up():
+    """A square that may turn cannot pass a block in a row one square high; no prover sees why."""
+    doc = {
+        "format": "displace-riddle/1",
+        "name": "row",
+        "border": [[0, 0], [3, 0], [3, 1], [0, 1]],
+        "walls": [],
+        "pieces": [
+            {"id": "M", "role": "main", "polygon": [[0, 0], [1, 0], [1, 1], [0, 1]],
+             "moves": ["xy", "rotate"]},
+            {"id": "B", "role": "obstacle", "polygon": [[1, 0], [2, 0], [2, 1], [1, 1]],
+             "moves": ["x"]},
+        ],
+        "targets": [{"piece": "M", "anchor": [2.5, 0.5]}],
+    }  # fmt: skip
+    sol = solve(loads(json.dumps(doc)), budget=Budget(seconds=120))
+    assert sol.status == "gave_up" and sol.stats.reason == "exhausted", sol.stats
+    assert sol.stats.proof is None and sol.model and sol.stats.expanded > 0

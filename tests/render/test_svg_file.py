@@ -8,7 +8,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from displace.render.svg_file import riddle_svg_file
-from displace.riddle.io import bundled_names, load
+from displace.riddle.io import bundled_names, load, read_problems
 from displace.riddle.riddle import Piece, Riddle, Target, Wall
 from displace.riddle.svg_reader import read_svg
 
@@ -49,7 +49,8 @@ def test_bundled_riddle_round_trips_through_svg(name):
     ET.fromstring(text)  # well-formed XML
     reading = read_svg(text)
     assert reading.riddle is not None, [str(p) for p in reading.problems]
-    assert not reading.problems
+    _, from_json = read_problems(name)  # the same warnings as the JSON file, no more
+    assert [p.message for p in reading.problems] == [p.message for p in from_json]
     assert_same_riddle(riddle, reading.riddle)
 
 

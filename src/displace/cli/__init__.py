@@ -7,7 +7,8 @@ Each command is a thin layer over the library, in a module of its own:
 application and what the commands share (loading input or exiting 2, exit codes,
 printing errors).  Heavy modules (numpy, shapely, Pillow) are imported inside the
 commands, so the command line starts fast.  Exit codes: 0 success, 1 a negative
-answer (unsolvable, invalid solution), 2 invalid input, 3 a limit was reached.
+answer (unsolvable with a proof, invalid solution), 2 invalid input, 3 gave up
+(a limit was reached, or a move model was searched to the end: no proof).
 """
 
 from .app import app, main

@@ -44,7 +44,7 @@ RiddleArg = Annotated[
     str, typer.Argument(help="A riddle file, or a bundled riddle's name (see `displace list`).")
 ]
 
-#: exit code by verdict: 0 solved, 1 unsolvable, 3 gave up (2 is invalid input)
+#: exit code by verdict: 0 solved, 1 unsolvable (proven), 3 gave up (2 is invalid input)
 EXIT = {"solved": 0, "unsolvable": 1, "gave_up": 3}
 
 

@@ -1,4 +1,4 @@
-"""``displace bench thesis|ompl|scaling``: the benchmarks of :mod:`displace.bench`, printed and written."""
+"""``displace bench thesis|ompl|ompl-app|scaling``: the benchmarks of :mod:`displace.bench`, printed and written."""
 
 from __future__ import annotations
 
@@ -90,6 +90,41 @@ def bench_ompl(
         out_dir=out, run_ompl=ok, log=_log,
     )  # fmt: skip
     console().print(report, markup=False)
+
+
+@bench_app.command("ompl-app")
+def bench_ompl_app(
+    runs: Annotated[int, typer.Option(help="auto's runs per problem (fresh planner each).", min=1)] = 10,
+    budget: Annotated[float, typer.Option(help="auto's seconds per run.", min=0)] = 60.0,
+    ompl_seeds: Annotated[
+        int, typer.Option(help="RRTConnect seeds run here (0: recorded times only).", min=0)
+    ] = 10,
+    ompl_seconds: Annotated[float, typer.Option(help="RRTConnect's seconds per seed.", min=0)] = 20.0,
+    peers: Annotated[
+        Path | None, typer.Option(help="The OMPL.app problems (default: shared/peers/ompl-planar).")
+    ] = None,
+    out: Annotated[Path, typer.Option(help="Output directory.")] = RESULTS,
+) -> None:
+    """auto on OMPL.app's five planar problems beside OMPL's RRTConnect: medians and ratios."""
+    from ..bench import ompl_app, ompl_peer
+
+    folder = peers or ompl_app.peers_folder() or ompl_app.peers_folder(Path.cwd())
+    if folder is None or not folder.is_dir():
+        raise fail("the OMPL.app problems were not found: give --peers DIR (shared/peers/ompl-planar)")
+    missing = [p for p in ompl_app.PROBLEMS if not (folder / f"{p}.json").is_file()]
+    if missing:
+        raise fail(f"{folder} lacks {', '.join(p + '.json' for p in missing)}")
+    ok, why = ompl_peer.available()
+    if ompl_seeds and not ok:
+        _log(f"OMPL run here skipped: {why}; recorded times only")
+    doc = ompl_app.run_ompl_app(
+        folder, runs=runs, budget_s=budget, ompl_seeds=ompl_seeds, ompl_seconds=ompl_seconds,
+        log=_log,
+    )  # fmt: skip
+    text, paths = ompl_app.write_ompl_app(doc, out)
+    console().print(text, markup=False)
+    for p in paths:
+        console().print(f"wrote {p}", markup=False)
 
 
 @bench_app.command("scaling")

@@ -45,11 +45,25 @@ def show(
             "positions coloured by order, the path on top (60 s budget).",
         ),
     ] = None,
+    free_space: Annotated[
+        str | None,
+        typer.Option(
+            "--free-space",
+            metavar="PIECE",
+            help="Draw PIECE's free space instead: where its anchor fits at one angle, "
+            "its path to its target and its rotation windows.",
+        ),
+    ] = None,
+    angle: Annotated[
+        float | None,
+        typer.Option(help="With --free-space: the angle in degrees (default: its start angle)."),
+    ] = None,
 ) -> None:
     """Draw a riddle at its start: main piece green, obstacles blue, walls black, target red.
 
     With --cells or --cobstacle, draw the thesis's diagrams for one piece instead;
-    with --search, the search a planner ran.  Every picture is .png, .svg or .pdf.
+    with --free-space, one piece's free space, path and turn windows; with
+    --search, the search a planner ran.  Every picture is .png, .svg or .pdf.
     """
     from ..planners.registry import get_planner
     from ..render.drawing import resolve_palette
@@ -59,8 +73,8 @@ def show(
     if search is not None:
         lookups["planner"] = lambda: get_planner(search)
     check_names(**lookups)
-    if cells is not None and cobstacle is not None:
-        raise fail("choose one of --cells and --cobstacle")
+    if sum(x is not None for x in (cells, cobstacle, free_space)) > 1:
+        raise fail("choose one of --cells, --cobstacle and --free-space")
     if output.suffix.lower() not in PICTURE_SUFFIXES:
         raise fail(f"{output}: choose a {', '.join(PICTURE_SUFFIXES)} file name")
     r = load_or_exit(riddle)
@@ -71,16 +85,20 @@ def show(
         sol, seen = record_search(r, search.lower(), budget=Budget(seconds=60))
         drawing = search_drawing(r, seen, sol if sol else None, palette=palette)
         said = f"{len(seen)} expansions, {sol.status}"
-    elif cells is not None or cobstacle is not None:
-        piece = cells if cells is not None else cobstacle
+    elif cells is not None or cobstacle is not None or free_space is not None:
+        piece = next(x for x in (cells, cobstacle, free_space) if x is not None)
         if piece not in {p.id for p in r.pieces}:
             raise fail(
                 f"{r.name} has no piece {piece!r}; its pieces: {', '.join(p.id for p in r.pieces)}"
             )
         from ..render.diagrams import cells_drawing, cobstacle_drawing
+        from ..render.freespace import free_space_drawing
 
-        draw = cells_drawing if cells is not None else cobstacle_drawing
-        drawing = draw(r, piece=piece, palette=palette)
+        if free_space is not None:
+            drawing = free_space_drawing(r, piece, angle=angle, palette=palette)
+        else:
+            draw = cells_drawing if cells is not None else cobstacle_drawing
+            drawing = draw(r, piece=piece, palette=palette)
         said = drawing.caption
     else:
         from ..render.drawing import riddle_drawing

@@ -54,8 +54,9 @@ def solve(
 ) -> None:
     """Solve a riddle: print the moves, the verdict and the statistics.
 
-    Exit code 0 solved, 1 unsolvable (the move model's graph was exhausted),
-    2 invalid input, 3 a limit was reached (or Ctrl-C).
+    Exit code 0 solved, 1 unsolvable (with a proof, which is printed), 2 invalid
+    input, 3 gave up: a limit was reached (or Ctrl-C), or the move model was
+    searched to the end without an answer (no proof either way).
     """
     from .. import solve as run
     from ..planners.heuristics import get_heuristic
@@ -136,10 +137,16 @@ def print_solution(riddle: Any, sol: Any) -> None:
         for k, (m, pose) in enumerate(zip(sol.moves, sol.poses, strict=True), 1):
             out.print(f"  {k:>{width}}. {m!s:<24} → {pose}")
     elif sol.status == "unsolvable":
+        proof = st.proof
+        out.print(f"[red]unsolvable[/red] {riddle.name}: no sequence of moves can solve it")
+        if proof is not None:
+            out.print(f"  proof ({proof.kind}): {proof.detail}", markup=False)
+    elif st.reason == "exhausted":
         out.print(
-            f"[red]unsolvable[/red] {riddle.name}: every state reachable under this move model was explored"
+            f"[yellow]gave up[/yellow] {riddle.name}: its move model was searched to the end "
+            "without an answer; this does not prove the riddle impossible"
         )
-        out.print(f"  move model: {sol.model}")
+        out.print(f"  move model: {sol.model}", markup=False)
     else:
         why = "interrupted (Ctrl-C)" if st.reason in ("interrupted", "cancelled") else (
             f"its {st.reason} limit was reached"
@@ -150,7 +157,8 @@ def print_solution(riddle: Any, sol: Any) -> None:
         tail = f", {st.found_moves} moves before clean-up"
     seconds = st.seconds if st.total_seconds is None else st.total_seconds
     out.print(
-        f"  {st.planner} + {st.search} ({st.heuristic}): {st.expanded} expanded, "
+        f"  {st.planner} + {st.search}" + (f" ({st.heuristic})" if st.heuristic else "")
+        + f": {st.expanded} expanded, "
         f"{st.generated} generated, {seconds:.3f} s"
         + (", verified" if st.verified else "")
         + tail

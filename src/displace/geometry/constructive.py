@@ -13,13 +13,22 @@ __all__ = [
     "edge_lines",
     "hull_indices",
     "minkowski_sum",
+    "minkowski_sums",
+    "orientation",
     "side_of_lines",
 ]
 
 Array = NDArray[np.float64]
 
 
-def _turn(o: Array, a: Array, b: Array) -> float:
+def orientation(o: ArrayLike, a: ArrayLike, b: ArrayLike) -> float:
+    """Twice the signed area of the triangle ``o, a, b``: positive when ``b`` lies left of ``o → a``.
+
+    Examples
+    --------
+    >>> orientation((0, 0), (1, 0), (0, 1)), orientation((0, 0), (1, 0), (2, 0))
+    (1.0, 0.0)
+    """
     return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
 
 
@@ -39,7 +48,7 @@ def hull_indices(points: ArrayLike) -> list[int]:
     def chain(indices: list[int]) -> list[int]:
         out: list[int] = []
         for i in indices:
-            while len(out) >= 2 and _turn(p[out[-2]], p[out[-1]], p[i]) <= 0:
+            while len(out) >= 2 and orientation(p[out[-2]], p[out[-1]], p[i]) <= 0:
                 out.pop()
             out.append(i)
         return out
@@ -86,6 +95,57 @@ def minkowski_sum(a: ArrayLike, b: ArrayLike) -> Array:
     edges = np.concatenate([ea, eb])[np.argsort(np.concatenate([angle_a, angle_b]), kind="stable")]
     out = pa[0] + pb[0] + np.concatenate([np.zeros((1, 2)), np.cumsum(edges, axis=0)[:-1]])
     return convex_hull(out)  # drops collinear vertices where parallel edges met
+
+
+def _from_lowest(verts: Array) -> tuple[Array, Array]:
+    """Each polygon's edges starting at its lowest (then leftmost) vertex, and that vertex.
+
+    From there the edges of a convex CCW polygon turn through angles ascending in
+    ``[0, 2 pi)``; padding edges have length 0 and may sort anywhere.
+    """
+    y = verts[..., 1]
+    low = y == y.min(axis=-1, keepdims=True)
+    k = np.argmin(np.where(low, verts[..., 0], np.inf), axis=-1)
+    n = verts.shape[-2]
+    order = (k[:, None] + np.arange(n)) % n
+    rolled = np.take_along_axis(verts, order[:, :, None], axis=1)
+    edges = np.roll(rolled, -1, axis=1) - rolled
+    return edges, rolled[:, 0]
+
+
+def minkowski_sums(a: Array, b: Array) -> Array:
+    """The Minkowski sum of every convex part of ``a (P, K, 2)`` with every part of ``b (Q, L, 2)``.
+
+    Returns ``(P * Q, K + L, 2)``, row ``p * Q + q`` for the pair ``(p, q)``: the
+    sum's vertices CCW (collinear and repeated vertices left in; GEOS accepts them).
+    The C-obstacle of a piece with parts ``A`` against obstacle parts ``B`` is
+    ``minkowski_sums(B, -A)``.
+
+    Examples
+    --------
+    >>> square = np.array([[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]])
+    >>> minkowski_sums(square, square).round(12).tolist()   # one pair; repeated vertices pad it
+    [[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0], [0.0, 2.0], [0.0, 1.0]]]
+    """
+    ea, sa = _from_lowest(np.asarray(a, dtype=np.float64))
+    eb, sb = _from_lowest(np.asarray(b, dtype=np.float64))
+    p, k = ea.shape[:2]
+    q, m = eb.shape[:2]
+    edges = np.concatenate(
+        [np.broadcast_to(ea[:, None], (p, q, k, 2)), np.broadcast_to(eb[None], (p, q, m, 2))],
+        axis=2,
+    ).reshape(p * q, k + m, 2)
+    angle = np.arctan2(edges[..., 1], edges[..., 0])
+    angle = np.where(angle < 0.0, angle + 2.0 * np.pi, angle)
+    # zero-length padding edges add nothing wherever they sort
+    order = np.argsort(angle, axis=1, kind="stable")
+    edges = np.take_along_axis(edges, order[:, :, None], axis=1)
+    start = (sa[:, None] + sb[None]).reshape(p * q, 1, 2)
+    out = np.empty_like(edges)
+    out[:, :1] = start
+    np.cumsum(edges[:, :-1], axis=1, out=out[:, 1:])
+    out[:, 1:] += start
+    return out
 
 
 def clip_halfplane(polygon: ArrayLike, point: ArrayLike, normal: ArrayLike) -> Array:

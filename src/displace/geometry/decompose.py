@@ -12,9 +12,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .constructive import clip_halfplane, hull_indices
-from .polygon import area, as_points, bounds, is_convex, normalized, readonly
+from .polygon import _DEGENERATE, area, as_points, bounds, is_convex, normalized, readonly
 
-__all__ = ["convex_parts", "outside_parts", "triangulate"]
+__all__ = ["convex_parts", "merge_triangles", "outside_parts", "triangulate"]
 
 Array = NDArray[np.float64]
 
@@ -91,7 +91,34 @@ def convex_parts(points: ArrayLike) -> list[Array]:
     p = normalized(points)
     if is_convex(p):
         return [readonly(p)]
-    parts: list[list[int] | None] = [list(t) for t in triangulate(p)]
+    return [readonly(normalized(p[part])) for part in merge_triangles(p, triangulate(p))]
+
+
+def _convex_corner(p: list[list[float]], ring: list[int], k: int, slack: float) -> bool:
+    """Whether corner ``k`` of the CCW ring turns left (or goes straight, within ``slack``)."""
+    (ax, ay), (bx, by), (cx, cy) = p[ring[k - 1]], p[ring[k]], p[ring[(k + 1) % len(ring)]]
+    cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    return cross >= -slack * max(((bx - ax) ** 2 + (by - ay) ** 2) ** 0.5, 1e-300)
+
+
+def merge_triangles(points: ArrayLike, triangles: list[tuple[int, int, int]]) -> list[list[int]]:
+    """Hertel–Mehlhorn: merge the CCW ``triangles`` of a simple CCW polygon into convex parts.
+
+    A diagonal is removed when both its ends stay convex corners of the merged part
+    (the only corners a merge changes). Any triangulation without extra vertices
+    works, e.g. :func:`triangulate` or a constrained Delaunay one. Returns each
+    part's vertex indices, CCW (collinear vertices may remain).
+
+    Examples
+    --------
+    >>> ell = [(0, 0), (2, 0), (2, 1), (1, 1), (1, 2), (0, 2)]
+    >>> merge_triangles(ell, [(0, 1, 2), (0, 2, 3), (0, 3, 5), (3, 4, 5)])
+    [[2, 3, 0, 1], [5, 0, 3, 4]]
+    """
+    p = as_points(points)
+    slack = float(np.abs(p).max()) * _DEGENERATE
+    corners = p.tolist()
+    parts: list[list[int] | None] = [list(t) for t in triangles]
     owner: dict[tuple[int, int], int] = {}
     for pid, part in enumerate(parts):
         for u, v in zip(part, part[1:] + part[:1], strict=True):
@@ -102,11 +129,12 @@ def convex_parts(points: ArrayLike) -> list[Array]:
         if pid == qid:
             continue
         merged = _join(parts[pid], parts[qid], u, v)
-        if is_convex(p[merged]):
+        ends = (merged.index(u), merged.index(v))
+        if all(_convex_corner(corners, merged, k, slack) for k in ends):
             parts[pid], parts[qid] = merged, None
             for x, y in zip(merged, merged[1:] + merged[:1], strict=True):
                 owner[(x, y)] = pid
-    return [readonly(normalized(p[part])) for part in parts if part is not None]
+    return [part for part in parts if part is not None]
 
 
 def outside_parts(border: ArrayLike, margin: float) -> list[Array]:

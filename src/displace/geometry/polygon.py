@@ -23,6 +23,7 @@ __all__ = [
     "bounds",
     "centroid",
     "collinear",
+    "edge_directions",
     "first_self_intersection",
     "is_convex",
     "long_edge_directions",
@@ -147,11 +148,23 @@ def long_edge_directions(points: ArrayLike, fraction: float = 0.5) -> Points:
     >>> long_edge_directions([(0, 0), (4, 0), (4, 1), (0, 1)]).tolist()
     [0.0, 180.0]
     """
+    directions, lengths = edge_directions(points)
+    return readonly(directions[lengths >= fraction * lengths.max()])
+
+
+def edge_directions(points: ArrayLike) -> tuple[Points, Points]:
+    """Each edge's direction (degrees, as ``atan2``) and length, edge ``i`` from vertex ``i``.
+
+    Examples
+    --------
+    >>> directions, lengths = edge_directions([(0, 0), (4, 0), (4, 1), (0, 1)])
+    >>> directions.tolist(), lengths.tolist()
+    ([0.0, 90.0, 180.0, -90.0], [4.0, 1.0, 4.0, 1.0])
+    """
     pts = as_points(points)
     d = np.roll(pts, -1, axis=0) - pts
-    length = np.hypot(d[:, 0], d[:, 1])
-    d = d[length >= fraction * length.max()]
-    return np.degrees(np.arctan2(d[:, 1], d[:, 0]))
+    return (readonly(np.degrees(np.arctan2(d[:, 1], d[:, 0]))),
+            readonly(np.hypot(d[:, 0], d[:, 1])))  # fmt: skip
 
 
 def bounds(points: ArrayLike) -> tuple[float, float, float, float]:

@@ -13,6 +13,7 @@ from .tolerance import Tolerance
 
 __all__ = [
     "convex_overlap",
+    "deepest_triangle",
     "grid_in_polygon",
     "point_in_polygon",
     "shapes_overlap",
@@ -123,3 +124,24 @@ def grid_in_polygon(xs: ArrayLike, ys: ArrayLike, polygon: ArrayLike) -> NDArray
     out = np.empty(left.shape, dtype=bool)
     out[:, order] = left % 2 == 1
     return out
+
+
+def deepest_triangle(triangles: ArrayLike, point: ArrayLike) -> int:
+    """The CCW triangle ``(n, 3, 2)`` that holds ``point`` most deeply (or is least far from it).
+
+    Depth is the least signed distance from ``point`` to a triangle's edge lines
+    (positive inside), so a point just outside every triangle, by rounding, still
+    finds its nearest one.
+
+    Examples
+    --------
+    >>> tris = [[(0, 0), (1, 0), (0, 1)], [(1, 0), (1, 1), (0, 1)]]
+    >>> deepest_triangle(tris, (0.9, 0.8)), deepest_triangle(tris, (-0.1, 0.2))
+    (1, 0)
+    """
+    a = np.asarray(triangles, dtype=np.float64)
+    p = np.asarray(point, dtype=np.float64)
+    e = a[:, [1, 2, 0]] - a
+    length = np.maximum(np.hypot(e[..., 0], e[..., 1]), 1e-300)
+    side = (e[..., 0] * (p[1] - a[..., 1]) - e[..., 1] * (p[0] - a[..., 0])) / length
+    return int(np.argmax(side.min(axis=1)))

@@ -1,8 +1,10 @@
 """The move model: which stops a slide may make and which rotations are generated.
 
-A planner's answer of "unsolvable" is only as strong as its move model: it means
-that every state reachable with these moves was explored.  :meth:`MoveModel.describe`
-says that model in words, for the verdict.
+A search that explores every state reachable with a model's moves says only
+that these moves cannot solve the riddle: the answer gives up with the reason
+"exhausted" (``unsolvable`` needs a proof about the riddle itself, see
+:mod:`displace.cspace.proofs`).  :meth:`MoveModel.describe` says the model in
+words, for the answer.
 
 Slide stops (:class:`SlideStop`; a slide always runs along an allowed direction,
 from the current pose up to first contact):

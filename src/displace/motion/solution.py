@@ -23,14 +23,22 @@ from dataclasses import asdict, dataclass, fields
 from enum import StrEnum
 from typing import Any
 
-from ..exceptions import RiddleFormatError
+from ..exceptions import RiddleFormatError, UnknownNameError
 from ..riddle.jsontext import compact_json, tidy_number
 from ..riddle.pose import Pose
 from ..riddle.problems import Problem
 from ..riddle.riddle import Riddle
 from .moves import Move, Rotate, Translate
 
-__all__ = ["SOLUTION_FORMAT", "Solution", "SolutionStats", "Verdict", "replay_poses"]
+__all__ = [
+    "PROOF_KINDS",
+    "SOLUTION_FORMAT",
+    "Proof",
+    "Solution",
+    "SolutionStats",
+    "Verdict",
+    "replay_poses",
+]
 
 SOLUTION_FORMAT = "displace-solution/1"
 
@@ -50,11 +58,57 @@ class Verdict(StrEnum):
     SOLVED = "solved"
     """The moves reach every target (and the verifier replayed them, from :func:`displace.solve`)."""
     UNSOLVABLE = "unsolvable"
-    """The planner's move model was searched to the end without reaching the targets
-    (:attr:`Solution.model` names that model)."""
+    """No sequence of moves solves the riddle: a claim about the riddle, made only with
+    a :class:`Proof` (:attr:`SolutionStats.proof` names its argument)."""
     GAVE_UP = "gave_up"
-    """A limit was reached or the search was stopped; nothing is claimed
-    (:attr:`SolutionStats.reason` says why)."""
+    """No answer and no proof; nothing is claimed (:attr:`SolutionStats.reason` says why:
+    a limit such as ``"seconds"``, or ``"exhausted"`` when the planner's move model,
+    :attr:`Solution.model`, was searched to the end, which does not prove the riddle
+    impossible)."""
+
+
+#: the arguments a :class:`Proof` may make (built in :mod:`displace.cspace.proofs`)
+PROOF_KINDS = (
+    "blocked-start",
+    "blocked-target",
+    "disc-relaxation",
+    "translation-only",
+    "lattice-exhausted",
+)
+
+
+@dataclass(frozen=True, slots=True)
+class Proof:
+    """Why a riddle cannot be solved: the ``kind`` of argument (one of :data:`PROOF_KINDS`) and its ``detail``.
+
+    Examples
+    --------
+    >>> p = Proof("blocked-target", "M overlaps wall W at its target at every angle")
+    >>> p.to_document()
+    {'kind': 'blocked-target', 'detail': 'M overlaps wall W at its target at every angle'}
+    >>> Proof.from_document(p.to_document()) == p
+    True
+    """
+
+    kind: str
+    detail: str
+
+    def __post_init__(self) -> None:
+        if self.kind not in PROOF_KINDS:
+            raise UnknownNameError(
+                f"unknown proof kind {self.kind!r}; choose from {', '.join(PROOF_KINDS)}"
+            )
+
+    def to_document(self) -> dict[str, str]:
+        """The ``"proof"`` object of a solution file."""
+        return {"kind": self.kind, "detail": self.detail}
+
+    @classmethod
+    def from_document(cls, doc: dict[str, Any]) -> Proof:
+        return cls(str(doc["kind"]), str(doc.get("detail", "")))
+
+    def __str__(self) -> str:
+        return f"{self.kind}: {self.detail}"
 
 
 @dataclass(frozen=True, slots=True)
@@ -105,8 +159,8 @@ class SolutionStats:
     """The answer's cost in its metric (moves, steps or path length)."""
     states: int | None = None
     """How many positions an exhausted search reached (the cluster of the start)."""
-    proof: dict[str, str] | None = None
-    """Why ``unsolvable`` holds: ``{"kind": ..., "detail": ...}``."""
+    proof: Proof | None = None
+    """With the verdict ``unsolvable``: the proof (in the solution file beside the status)."""
 
     def to_document(self) -> dict[str, Any]:
         """The fields as a JSON object, unset ones left out."""
@@ -116,7 +170,10 @@ class SolutionStats:
     def from_document(cls, doc: dict[str, Any]) -> SolutionStats:
         """The statistics in a solution file (other keys are ignored)."""
         known = {f.name for f in fields(cls)}
-        return cls(**{k: v for k, v in doc.items() if k in known})
+        kw = {k: v for k, v in doc.items() if k in known}
+        if isinstance(kw.get("proof"), dict):
+            kw["proof"] = Proof.from_document(kw["proof"])
+        return cls(**kw)
 
 
 def replay_poses(riddle: Riddle, moves: Sequence[Move]) -> list[tuple[Pose, ...]]:
@@ -184,6 +241,9 @@ class Solution:
             "moves": moves,
             "stats": {} if self.stats is None else self.stats.to_document(),
         }
+        proof = doc["stats"].pop("proof", None)
+        if proof is not None:  # the argument belongs beside the verdict it supports
+            doc["proof"] = proof
         if self.model:
             doc["model"] = self.model
         return doc
@@ -206,6 +266,11 @@ class Solution:
         status = doc.get("status")
         if status not in tuple(Verdict):
             err("status", "must be solved, unsolvable or gave_up")
+        proof = doc.get("proof")
+        if proof is not None and not (
+            isinstance(proof, dict) and proof.get("kind") in PROOF_KINDS
+        ):
+            err("proof", f"must be an object with a 'kind' ({', '.join(PROOF_KINDS)}) and a 'detail'")
         raw_moves = doc.get("moves", [])
         if not isinstance(raw_moves, list):
             err("moves", "must be an array")
@@ -240,13 +305,15 @@ class Solution:
             poses=tuple(poses),
             optimal=bool(doc.get("optimal", False)),
             metric=str(doc.get("metric", "moves")),
-            stats=_stats(doc.get("stats")),
+            stats=_stats(doc.get("stats"), doc.get("proof")),
             model=str(doc.get("model", "")),
         )
 
 
-def _stats(raw: Any) -> SolutionStats | None:
-    """The statistics of a solution file; ``None`` when it has none (or none that fit)."""
+def _stats(raw: Any, proof: Any = None) -> SolutionStats | None:
+    """The statistics of a solution file (with its proof); ``None`` when it has none that fit."""
+    if isinstance(proof, dict) and isinstance(proof.get("kind"), str):
+        raw = {**(raw if isinstance(raw, dict) else {}), "proof": proof}
     if not isinstance(raw, dict) or not raw:
         return None
     try:

@@ -30,14 +30,18 @@ turn) until it clears the main piece's way — and solves most riddles in a
 handful of expansions.  When a tier is exhausted or has used its share of
 expansions (:data:`TIER_NODES`), the next one is searched: the openings (the
 coarse stops plus places to turn round and recesses, with turns to
-axis-parallel edges: enough for the spiral and the half discs), then the rich
+axis-parallel edges: enough for the spiral and the half discs; and one more edge
+per layout of the other pieces, the main piece's planned path to its target,
+each leg one move: :class:`~displace.planners.one_piece.PathGraph`), then the rich
 model above, then (when the riddle's coordinates share a lattice of at most 64
 steps across) slides stopping at every lattice point, at contact and at target
 lines, with turns by the rotation step — a graph in which any sequence of
 lattice slides and step turns can be replayed, and which is finite for most
 riddles.  Best-first search expands every reachable node before it gives up, so
-an empty frontier of the last tier is an exhaustive proof of "unsolvable" under
-its move model.  Sliding-block puzzles in a plain rectangular box have one tier,
+an empty frontier of the last tier means that no sequence of its moves solves the
+riddle: auto then gives up with the reason "exhausted" (the riddle is not proven
+impossible; the provers of :mod:`displace.cspace.proofs`, asked before any
+search, are what answers "unsolvable").  Sliding-block puzzles in a plain rectangular box have one tier,
 the lattice, searched breadth-first by default (as fast there, and optimal); any
 sliding-block riddle searched breadth-first or by Dijkstra sees the complete
 lattice graph alone, so its answer is the true minimum.
@@ -65,6 +69,7 @@ import time
 from dataclasses import replace
 from typing import Any
 
+from ..cspace import lattice_exhausted
 from ..exceptions import UnsupportedRiddleError
 from ..lattice.board import compile_board, why_not
 from ..lattice.search import solve as solve_on_lattice
@@ -77,6 +82,7 @@ from ..motion.successors import MoveGenerator
 from ..motion.world import World
 from ..riddle.riddle import Riddle
 from ..search import Budget, SearchStatus
+from . import one_piece
 from .base import Graph, Planner
 
 __all__ = ["Auto", "is_sliding_block"]
@@ -108,8 +114,8 @@ def _lattice_model(world: World) -> MoveGenerator | None:
     """Lattice, contact and target stops with step turns, if the riddle has a coarse lattice.
 
     Turns go by the rotation step (and to the target angle) only, so the angles and,
-    for most riddles, the positions a search meets are finitely many: exhausting
-    this graph is a proof that answers "unsolvable".
+    for most riddles, the positions a search meets are finitely many: a search of
+    this graph ends, and its end ("exhausted") says that these moves cannot solve it.
     """
     if not _has_lattice(world.riddle):
         return None
@@ -141,18 +147,35 @@ class Auto(Planner):
     default_search = "wastar"
     default_heuristic = "blockers"
 
+    def __init__(self, riddle: Riddle) -> None:
+        # the graph is built on first use: a riddle answered before any search
+        # (a proof, one piece's plan) never pays for decomposing its walls
+        self.riddle = riddle
+        self._graph: Graph | None = None
+        #: whether breadth-first search and Dijkstra run on the lattice engine
+        self.on_lattice = why_not(riddle) is None
+        if self.on_lattice and _lattice_cells(riddle) <= ENGINE_CELLS:
+            self.default_search = "bfs"
+
+    @property
+    def graph(self) -> Graph:  # type: ignore[override]
+        """The first tier's graph (built on first use, with the later tiers' plan)."""
+        if self._graph is None:
+            self._graph = self.build(self.riddle)
+        return self._graph
+
     def build(self, riddle: Riddle) -> Graph:
         world = World(riddle)
         key = StateKey(riddle)
         node = _NODE
-        #: whether breadth-first search and Dijkstra run on the lattice engine
-        self.on_lattice = why_not(riddle) is None
 
         def graph(model: MoveModel) -> Graph:
             return Graph(MoveGenerator(world, model), key, 1.0, "moves", node)
 
         #: the complete lattice graph of a sliding-block puzzle, searched alone by optimal searches
         self.complete: Graph | None = None
+        #: whether it is the blocks-in-a-box generator, whose exhausted graph proves "unsolvable"
+        self.blocks = False
         if is_sliding_block(riddle):
             blocks = sliding_block_generator(world)
             if blocks is not None:
@@ -160,11 +183,10 @@ class Auto(Planner):
             elif _has_lattice(riddle):
                 self.complete = graph(MoveModel(frozenset({"lattice"}), frozenset(), True))
             if blocks is not None:  # a puzzle in a plain box: breadth-first is as fast, and optimal
+                self.blocks = True
                 self.default_search = "bfs"
                 self.tiers = [self.complete]
                 return self.complete
-        if self.on_lattice and _lattice_cells(riddle) <= ENGINE_CELLS:
-            self.default_search = "bfs"
         coarse = MoveModel(
             frozenset({"contact", "target"}),
             frozenset({"target", "clear-fixed"}),
@@ -188,6 +210,14 @@ class Auto(Planner):
             lambda: graph(MoveModel.rich()),
             lattice,
         ]
+        #: whether the openings tier also offers the main piece's planned paths to its target
+        self.paths = one_piece.paths_apply(riddle)
+
+        def openings_tier() -> Graph:
+            g = graph(openings)
+            return one_piece.with_paths(g, riddle) if self.paths else g
+
+        self.tiers[1] = openings_tier
         return self.tiers[0]
 
     def solve(
@@ -201,12 +231,16 @@ class Auto(Planner):
     ) -> Solution:
         """Search the tiers in turn within one budget.
 
-        Every tier but the last may expand at most :data:`TIER_NODES` nodes; a tier
-        that is exhausted or reaches that cap hands over to the next (each tier's
-        move model contains the previous one's), so only the last tier's
-        exhaustion is reported as ``unsolvable``.  Breadth-first search and
-        Dijkstra on a lattice board run on the lattice engine instead, which also
-        counts in the ``steps`` and ``path`` metrics (see :mod:`displace.lattice`).
+        First the lattice engine: breadth-first search and Dijkstra on a lattice
+        board run on it (:mod:`displace.lattice`), which also counts in the
+        ``steps`` and ``path`` metrics.  Then the answers that need no search
+        (:mod:`.one_piece`): ``unsolvable`` with a proof, or the plan of the one
+        piece that has to move.  Every tier but the last may expand at most
+        :data:`TIER_NODES` nodes; a tier that is exhausted or reaches that cap
+        hands over to the next (each tier's move model contains the previous
+        one's).  The last tier's exhaustion gives up with the reason
+        ``"exhausted"``, except for blocks in a box, whose complete lattice graph
+        is a proof (``lattice-exhausted``).
         """
         budget = budget or Budget()
         name = search or self.default_search
@@ -224,6 +258,17 @@ class Auto(Planner):
                 f"metric {metric!r} needs a sliding-block riddle on a lattice searched by bfs"
                 + ("" if self.on_lattice else f" ({why_not(self.riddle)})")
             )
+        # one piece's plan is no answer for an optimal search, nor for sliding blocks
+        alone = name not in ("bfs", "dijkstra") and not is_sliding_block(self.riddle)
+        first, spent = one_piece.first_answer(self.riddle, budget, plan_alone=alone)
+        if first is not None:
+            return first
+        if budget.seconds is not None:
+            budget = replace(budget, seconds=max(budget.seconds - spent, 0.0))
+        if self._graph is None:
+            self._graph = self.build(self.riddle)  # and the tiers
+        if (search or self.default_search) == "bfs":
+            self.paths = False  # breadth-first counts edges, and a path is several moves
         tiers = self.tiers
         if self.complete is not None and (search or self.default_search) in ("bfs", "dijkstra"):
             tiers = [self.complete]  # an optimal search must see the complete model only
@@ -255,12 +300,17 @@ class Auto(Planner):
             assert sol.stats is not None
             for k in totals:
                 totals[k] += getattr(sol.stats, k)
-            capped = sol.status is Verdict.GAVE_UP and own_cap and sol.stats.reason == "nodes"
-            if sol.status is Verdict.SOLVED or not (sol.status is Verdict.UNSOLVABLE or capped):
+            capped = own_cap and sol.stats.reason == "nodes"
+            if sol.status is Verdict.SOLVED or not (sol.stats.reason == "exhausted" or capped):
                 break
         assert sol is not None and sol.stats is not None
-        totals["seconds"] = round(totals["seconds"], 6)
-        return replace(sol, stats=replace(sol.stats, **totals, tiers=n))
+        totals["seconds"] = round(totals["seconds"] + spent, 6)
+        sol = replace(sol, stats=replace(sol.stats, **totals, tiers=n))
+        if sol.stats.reason == "exhausted" and tier is self.complete and self.blocks:
+            # the complete lattice graph of blocks in a box: its end is a proof
+            proof = lattice_exhausted(sol.model)
+            sol = replace(sol, status=Verdict.UNSOLVABLE, stats=replace(sol.stats, proof=proof))
+        return sol
 
     def _solve_on_lattice(
         self, search: str, budget: Budget, metric: str, progress: Any, cancel: Any
@@ -298,11 +348,8 @@ class Auto(Planner):
                 model=model,
             )
         if res.status is SearchStatus.EXHAUSTED:
-            proof = {
-                "kind": res.proof,
-                "detail": f"the complete lattice graph ({model}) was searched to the end: "
-                f"{res.cluster} positions reachable, none solves the riddle",
-            }
+            # a named obstruction says more than "searched to the end"
+            proof = one_piece.proof_of_impossibility(self.riddle) or lattice_exhausted(model)
             return Solution(
                 riddle=self.riddle.name,
                 status=Verdict.UNSOLVABLE,

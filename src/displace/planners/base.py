@@ -36,10 +36,12 @@ __all__ = ["VERDICTS", "Graph", "Planner"]
 #: searches whose solutions are optimal in their metric (with an admissible heuristic for A*)
 _OPTIMAL_SEARCHES = {"bfs", "dijkstra"}
 
-#: how a search's end becomes the answer's verdict: the one place that says so
+#: how a search's end becomes the answer's verdict: the one place that says so.  An
+#: exhausted graph is the end of a move model, not a proof about the riddle: it gives
+#: up with the reason "exhausted" (a planner that has a proof says "unsolvable" itself)
 VERDICTS = {
     SearchStatus.SOLVED: Verdict.SOLVED,
-    SearchStatus.EXHAUSTED: Verdict.UNSOLVABLE,
+    SearchStatus.EXHAUSTED: Verdict.GAVE_UP,
     SearchStatus.GAVE_UP: Verdict.GAVE_UP,
 }
 
@@ -104,8 +106,9 @@ class Planner(ABC):
     ) -> Solution:
         """Search the planner's graph; the verdict, the moves and the statistics.
 
-        ``unsolvable`` means the graph was exhausted: no sequence of this planner's
-        moves reaches the targets (the solution's ``model`` says which moves).
+        An exhausted graph gives up with the reason ``"exhausted"``: no sequence of
+        this planner's moves reaches the targets (the solution's ``model`` says which
+        moves), which does not prove the riddle impossible.
         """
         return self.solve_graph(
             self.graph,
@@ -178,9 +181,11 @@ class Planner(ABC):
         model = graph.model or graph.generator.model.describe(self.riddle.rotation_step)
         verdict = VERDICTS[result.status]
         if verdict is Verdict.SOLVED:
+            # an edge may be several moves (a planned path): each is one move of the answer
+            moves = [m for e in result.moves for m in (e if isinstance(e, tuple) else (e,))]
             return Solution.from_moves(
                 self.riddle,
-                list(result.moves),
+                moves,
                 status=verdict,
                 optimal=optimal,
                 metric=graph.metric,

@@ -19,7 +19,7 @@ its "ghost planes" (Figure 5.6): pList must stop at each of them, which is what
 makes it slow.  Every stop is ``delta`` off an edge, so a piece never stands
 level with a gap exactly its own width: in sliding-block puzzles (Klotski, Rush
 Hour; the thesis never ran pList on them) it exhausts a handful of cells and
-answers "unsolvable" under this move model.
+gives up with the reason "exhausted" (its move model, not the riddle, ran out).
 
 Speed: pList generates about sixty children per expansion, and each needs its
 cell key and, when expanded, its border stops.  A child differs from its parent

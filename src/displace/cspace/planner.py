@@ -1,0 +1,438 @@
+"""Plan the motion of one piece, all others fixed: slides at fixed angles joined by turns.
+
+:func:`plan_piece` (or a reusable :class:`PiecePlanner`) returns the moves that
+take one piece from its pose in a state to a goal (:mod:`.goals`). It tries the
+cheap answers first and stops at the first that works:
+
+1. no turn: a path at the current angle (when the goal accepts it);
+2. turn at the start, then a path at the goal angle;
+3. a path at the current angle, then the turn at the goal;
+4. the roadmap (:mod:`.roadmap`): free components at a set of orientations,
+   joined by turns at rotation windows (:mod:`.windows`), refined until a way is
+   found or the budget runs out.
+
+Steps 1-3 are tried first in conservative spaces when they are cheaper (coarse
+first): every non-convex wall replaced by its convex hull (no decomposition, fewer
+parts; only when the piece clears the hulls at its start and goal), and a
+non-convex piece by its hull. A plan found there is a plan for the riddle; the
+stage then says so (``turn-first (hulls)``).
+
+Every leg is one slide and every turn one rotation; each is checked with the
+geometry kernel's exact free travel or free turn before it is output, so a plan
+never cuts a corner. A plan that is not found says why (:attr:`PiecePlan.reason`):
+that is never a proof that there is none (for proofs see :mod:`.proofs`).
+
+Examples
+--------
+>>> from displace.riddle.io import load
+>>> r = load("thesis/translation")
+>>> plan = plan_piece(r, r.start_state(), "O", PoseGoal(7.5, 7.0))   # O up to the top
+>>> [str(m) for m in plan.moves]
+['O +y 2']
+>>> plan = plan_piece(r, r.start_state(), "M", r.targets[0])   # O stays: M passes it, touching
+>>> plan.stage, [str(m) for m in plan.moves]
+('straight', ['M by 4,4', 'M +x 2', 'M by 4,-2'])
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import weakref
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import shapely
+
+from ..geometry.polygon import is_convex
+from ..motion.moves import Move, Rotate, Translate
+from ..motion.world import World
+from ..riddle.pose import Pose
+from ..riddle.riddle import Riddle, Target
+from .goals import Goal, PoseGoal, as_goal
+from .obstacles import convex_walls
+from .paths import Triangulation, axis_path, shortest_path
+from .space import FreeRegion, PieceSpace, angle_key
+
+__all__ = ["PiecePlan", "PiecePlanner", "plan_piece"]
+
+Point = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class PiecePlan:
+    """A one-piece plan: its moves and end pose, or why none was found. Truthy iff found."""
+
+    piece: str
+    moves: tuple[Move, ...] = ()
+    end: Pose | None = None
+    stage: str = ""  # which step found it (or the last one tried): straight, turn-first, ...
+    reason: str = ""  # when not found: "budget" or "no way found at the orientations tried"
+    seconds: float = 0.0  # wall time the planner took
+
+    def __bool__(self) -> bool:
+        return self.end is not None
+
+
+def _seconds(budget: Any) -> float | None:
+    """Seconds of a budget: a number, ``None`` (no limit) or anything with ``.seconds``."""
+    if budget is None:
+        return None
+    if isinstance(budget, int | float):
+        return float(budget)
+    return getattr(budget, "seconds", None)
+
+
+class _Clock:
+    def __init__(self, seconds: float | None) -> None:
+        self.t0 = time.perf_counter()
+        self.deadline = None if seconds is None else self.t0 + seconds
+
+    def out(self) -> bool:
+        return self.deadline is not None and time.perf_counter() > self.deadline
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.t0
+
+
+class PiecePlanner:
+    """Plans for one piece of a riddle; keep it to reuse its caches (free regions, triangles).
+
+    Parameters
+    ----------
+    riddle : the riddle.
+    piece : the piece's id or index.
+    world : optional kernel view to share (see :class:`~displace.cspace.space.PieceSpace`).
+    """
+
+    def __init__(
+        self,
+        riddle: Riddle,
+        piece: str | int,
+        *,
+        world: World | None = None,
+        hull: bool = False,
+        hull_walls: bool = False,
+    ) -> None:
+        self._world = world
+        self._hulls = (hull, hull_walls)
+        self._space: PieceSpace | None = None
+        self._coarse: dict[tuple[bool, bool], PiecePlanner] = {}
+        self._bent_hulls: np.ndarray | None = None
+        self.riddle = riddle
+        self.index = piece if isinstance(piece, int) else riddle.index(piece)
+        self.piece = riddle.pieces[self.index]
+        moves = self.piece.moves
+        self.axes = "xy" if "xy" in moves else "".join(a for a in "xy" if a in moves)
+        self.diagonal = "xy" in moves
+        self.can_turn = "rotate" in moves
+        self._triangles: weakref.WeakKeyDictionary[FreeRegion, dict[int, Triangulation]] = (
+            weakref.WeakKeyDictionary()
+        )
+
+    @property
+    def space(self) -> PieceSpace:
+        """The piece's configuration space (built on first use)."""
+        if self._space is None:
+            hull, hull_walls = self._hulls
+            self._space = PieceSpace(
+                self.riddle, self.index, world=self._world, hull=hull, hull_walls=hull_walls
+            )
+        return self._space
+
+    def _relaxations(self, state: tuple[Pose, ...], goal: Goal) -> list[tuple[bool, bool]]:
+        """Conservative spaces worth a first try: walls as hulls (when the piece clears
+        them at its start and a pose goal), the piece as its hull (when it is not convex)."""
+        if any(self._hulls):
+            return []
+        out = []
+        start = state[self.index]
+        bodies = [shapely.Polygon(self.piece.polygon_at(start))]
+        if isinstance(goal, PoseGoal) and goal.angle is not None:
+            bodies.append(shapely.Polygon(self.piece.polygon_at(Pose(goal.x, goal.y, goal.angle))))
+        if self._bent_hulls is None:
+            convex, hulls = convex_walls(self.riddle)
+            self._bent_hulls = hulls[~convex]
+        hulls = self._bent_hulls
+        if len(hulls):
+            clear = all((shapely.area(shapely.intersection(hulls, b)) <= 0.0).all() for b in bodies)
+            if clear:
+                out.append((True, True))
+        if not is_convex(self.piece.polygon):
+            out.append((True, False))
+        return out
+
+    # ------------------------------------------------------------------ pieces of plans
+    def triangulation(self, free: FreeRegion, k: int) -> Triangulation:
+        """The (cached) triangulation of component ``k`` of ``free``."""
+        per = self._triangles.setdefault(free, {})
+        tri = per.get(k)
+        if tri is None:
+            tri = per[k] = Triangulation(free.components[k])
+        return tri
+
+    def route(
+        self, free: FreeRegion, k: int, a: Point, area: shapely.Geometry
+    ) -> list[Point] | None:
+        """Path points from ``a`` to the nearest point of ``area`` inside component ``k``."""
+        if area.is_empty:
+            return None
+        if isinstance(area, shapely.Point):
+            b = (area.x, area.y)
+        else:
+            near = shapely.get_coordinates(shapely.shortest_line(area, shapely.Point(a)))[0]
+            b = (float(near[0]), float(near[1]))
+        if math.dist(a, b) <= self.space.eps:
+            return [a]
+        comp = free.components[k]
+        if self.diagonal:
+            path = shortest_path(comp, a, b, self.triangulation(free, k))
+        elif self.axes:
+            path = axis_path(comp, a, b, axes=self.axes)
+        else:
+            return None
+        if path is None or free.corners is None or len(path) < 3:
+            return path
+        # corners of eroded obstacles lie a hair inside: put them back on the true corners
+        snap = free.snapped if self.diagonal else free.snapped_coordinates
+        return [path[0], *(snap(p) for p in path[1:-1]), path[-1]]
+
+    def slides(
+        self, state: Sequence[Pose], pose: Pose, points: Sequence[Point]
+    ) -> list[Move] | None:
+        """The legs through ``points`` as slides from ``pose``, each checked by the kernel."""
+        moves: list[Move] = []
+        starts: list[Pose] = []
+        here = pose
+        pid = self.piece.id
+        for x, y in points[1:]:
+            dx, dy = x - here.x, y - here.y
+            if dx == 0.0 and dy == 0.0:
+                continue
+            if not self.diagonal and dx != 0.0 and dy != 0.0:
+                return None  # a piece without diagonal slides needs axis-parallel legs
+            moves.append(Translate(pid, dx, dy))
+            starts.append(here)
+            here = Pose(here.x + dx, here.y + dy, here.angle)
+        if moves:
+            vectors = [(m.dx, m.dy) for m in moves]  # type: ignore[attr-defined]
+            if not self.space.slides_ok(state, starts, vectors).all():
+                return None
+        return moves
+
+    def turn(self, state: Sequence[Pose], pose: Pose, to_angle: float) -> Rotate | None:
+        """The rotation from ``pose`` to ``to_angle`` (shorter sense first) if it is free, exactly."""
+        d = (to_angle - pose.angle) % 360.0
+        if min(d, 360.0 - d) <= 1e-9:
+            return None
+        ccw, cw = self.space.turn(state, pose)
+        slack = math.degrees(self.space.tol.angular(self.space.radius))
+        options = sorted([d, d - 360.0], key=abs)
+        for deg in options:
+            if (ccw if deg > 0 else cw) >= abs(deg) - slack:
+                return Rotate(self.piece.id, deg)
+        return None
+
+    def turns_moved_on(self, state: Sequence[Pose], moves: list[Move]) -> list[Move]:
+        """``moves`` with each turn that a slide along the same line follows made at that slide's end.
+
+        A turn in a window and then a short slide in the direction of the slide that
+        reached the window become one slide and the turn where it ends, when the kernel
+        finds both free: one move fewer (a bar in a spiral turns where its next leg starts).
+        """
+        out = list(moves)
+        i = 1
+        while i + 1 < len(out):
+            a, rot, b = out[i - 1], out[i], out[i + 1]
+            if not (isinstance(a, Translate) and isinstance(rot, Rotate) and isinstance(b, Translate)):
+                i += 1
+                continue
+            cross = a.dx * b.dy - a.dy * b.dx
+            if abs(cross) > 1e-12 * a.length * b.length or a.dx * b.dx + a.dy * b.dy <= 0.0:
+                i += 1
+                continue
+            before = state[self.index]
+            for m in out[: i - 1]:
+                before = m.apply(before)
+            at = (*state[: self.index], before, *state[self.index + 1 :])
+            slide = Translate(a.piece, a.dx + b.dx, a.dy + b.dy)
+            turn_at = slide.apply(before)
+            if self.space.slides_ok(at, [before], [(slide.dx, slide.dy)]).all() and (
+                self.space.turn_ok(at, turn_at, rot.degrees)
+            ):
+                out[i - 1 : i + 2] = [slide, rot]
+            else:
+                i += 1
+        return out
+
+    # ------------------------------------------------------------------ planning
+    def plan(
+        self,
+        state: Sequence[Pose],
+        goal: Goal | Target | Pose,
+        budget: Any = None,
+        *,
+        roadmap: bool = True,
+    ) -> PiecePlan:
+        """Moves taking this piece from its pose in ``state`` to ``goal``; the others stay.
+
+        ``budget`` is seconds, ``None`` (no limit) or a :class:`~displace.search.Budget`
+        (its ``seconds`` are used).  Without ``roadmap`` only the cheap answers (steps
+        1-3) are tried; planning again with it reuses what they computed.
+        """
+        from .roadmap import roadmap_plan
+
+        clock = _Clock(_seconds(budget))
+        goal = as_goal(goal)
+        state = tuple(state)
+        start = state[self.index]
+
+        def done(moves: list[Move], stage: str) -> PiecePlan:
+            moves = self.turns_moved_on(state, moves)
+            end = start
+            for m in moves:
+                end = m.apply(end)
+            return PiecePlan(self.piece.id, tuple(moves), end, stage, "", clock.elapsed())
+
+        for level in self._relaxations(state, goal):
+            # a conservative space first (fewer parts, no decomposition): its plans are valid
+            coarse = self._coarse.get(level)
+            if coarse is None:
+                coarse = self._coarse[level] = PiecePlanner(
+                    self.riddle, self.index, world=self._world, hull=level[0], hull_walls=level[1]
+                )
+            found = coarse._direct(state, goal, clock)
+            if found is not None:
+                return done(found[0], found[1] + (" (hulls)" if level[1] else " (hull)"))
+        found = self._direct(state, goal, clock)
+        if found is not None:
+            return done(*found)
+        if roadmap and not clock.out() and self.can_turn:
+            moves = roadmap_plan(self, state, goal, clock)
+            if moves is not None:
+                return done(moves, "roadmap")
+        reason = (
+            "budget" if clock.out()
+            else "no way found at the orientations tried" if roadmap or not self.can_turn
+            else "no way found without the roadmap"
+        )  # fmt: skip
+        return PiecePlan(
+            self.piece.id,
+            (),
+            None,
+            "roadmap" if self.can_turn else "straight",
+            reason,
+            clock.elapsed(),
+        )
+
+    def _direct(
+        self, state: tuple[Pose, ...], goal: Goal, clock: _Clock
+    ) -> tuple[list[Move], str] | None:
+        """The cheap answers: no turn, a turn at the start, or a turn at the goal."""
+        start = state[self.index]
+        for angle in goal.angles(start.angle):
+            same = angle_key(angle) == angle_key(start.angle)
+            if not same and not self.can_turn:
+                continue
+            if not same:
+                # turn where the piece is, then a path at the goal angle
+                rot = self.turn(state, start, angle)
+                if rot is not None:
+                    moves = self._path(state, rot.apply(start), goal, None)
+                    if moves is not None:
+                        return [rot, *moves], "turn-first"
+                if clock.out():
+                    break
+            # a path at the current angle (then the turn at its end)
+            if not same and isinstance(goal, PoseGoal):
+                at_goal = Pose(goal.x, goal.y, start.angle)
+                if self.turn(state, at_goal, angle) is None:
+                    continue  # no turn there: no need for the path
+            moves = self._path(state, start, goal, None if same else angle)
+            if moves is not None:
+                if same:
+                    return moves, "straight"
+                end_pose = start
+                for m in moves:
+                    end_pose = m.apply(end_pose)
+                rot = self.turn(state, end_pose, angle)
+                if rot is not None:
+                    return [*moves, rot], "turn-last"
+            if clock.out():
+                break
+        return None
+
+    def _path(
+        self, state: Sequence[Pose], pose: Pose, goal: Goal, then: float | None
+    ) -> list[Move] | None:
+        """Checked slides from ``pose`` to the goal at ``pose``'s angle (to end turnable to ``then``).
+
+        When the free region does not join them, once more with touching contacts
+        kept (:meth:`~displace.cspace.space.PieceSpace.free`): a piece wedged between
+        others slides along a line of zero width.
+        """
+        a = (pose.x, pose.y)
+        for touching in (False, True):
+            free = self.space.free(state, pose.angle, touching=touching)
+            k = free.component_of(a)
+            if k is None:
+                continue
+            area = goal.area(self.space, free, k)
+            if then is not None:
+                area = self._turnable(state, free, k, area, then, goal)
+            if area.is_empty:
+                continue
+            points = self.route(free, k, a, area)
+            moves = None if points is None else self.slides(state, pose, points)
+            if moves is not None:
+                return moves
+        return None
+
+    def _turnable(
+        self,
+        state: Sequence[Pose],
+        free: FreeRegion,
+        k: int,
+        area: shapely.Geometry,
+        angle: float,
+        goal: Goal,
+    ) -> shapely.Geometry:
+        """The part of ``area`` (at the current angle) from which the piece may also end at ``angle``.
+
+        For a pose goal the goal point itself (checked by the turn afterwards); for an
+        area, its part that the goal also accepts at ``angle``.
+        """
+        if isinstance(goal, PoseGoal) or area.is_empty:
+            return area
+        other = self.space.free(state, angle)
+        accepted = [goal.area(self.space, other, j) for j in range(len(other.components))]
+        return (
+            shapely.intersection(area, shapely.union_all(accepted)) if accepted else shapely.Point()
+        )
+
+
+def plan_piece(
+    riddle: Riddle,
+    state: Sequence[Pose],
+    piece: str | int,
+    goal: Goal | Target | Pose,
+    budget: Any = None,
+    *,
+    world: World | None = None,
+) -> PiecePlan:
+    """The moves that take ``piece`` from its pose in ``state`` to ``goal``, all other pieces fixed.
+
+    A one-off :class:`PiecePlanner`; keep a planner to plan again cheaply.
+    ``budget`` is seconds (or a :class:`~displace.search.Budget`).
+
+    Examples
+    --------
+    >>> from displace.riddle.io import load
+    >>> r = load("thesis/rotation")
+    >>> plan = plan_piece(r, r.start_state(), "O", PoseGoal(7.5, 5.0, 90.0))
+    >>> [str(m) for m in plan.moves], plan.stage
+    (['O rot +90'], 'turn-first')
+    """
+    return PiecePlanner(riddle, piece, world=world).plan(state, goal, budget)

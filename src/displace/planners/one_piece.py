@@ -1,0 +1,240 @@
+"""``auto``'s use of one piece's free space: proofs, one piece's whole plan, planned paths as edges.
+
+Two questions are cheaper than a search and answer some riddles outright
+(:func:`first_answer`):
+
+* :func:`proof_of_impossibility` asks the provers of :mod:`displace.cspace.proofs`
+  (a piece blocked at its start or target, a disc that cannot get through, a
+  piece that cannot turn cut off from its target). Only with such a proof does
+  ``auto`` answer ``unsolvable``.
+* :func:`lone_piece` finds the riddles where exactly one piece can move and every
+  unmet target is its own (OMPL.app's problems, a bar turning a corridor's
+  corner): :func:`plan_piece_alone` then plans that piece's way through continuous
+  space (:func:`displace.cspace.plan_piece`: straight legs at fixed angles,
+  joined by turns in rotation windows, stops where nothing touches) and that
+  plan is the whole answer, every leg one move.
+* :class:`PathGraph` (:func:`with_paths`) puts the same planner inside a search:
+  one more edge per layout of the other pieces, the main piece's planned path to
+  its target (``auto``'s second tier).
+
+Examples
+--------
+>>> from displace.riddle.io import load
+>>> r = load("continuous/piano-corridor")
+>>> lone_piece(r)
+0
+>>> sol = plan_piece_alone(r, 0, seconds=10.0)
+>>> sol.status, [str(m) for m in sol.moves][1]
+(<Verdict.SOLVED: 'solved'>, 'M rot +90')
+>>> print(proof_of_impossibility(load("continuous/boxed-in-square")).kind)
+disc-relaxation
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+from ..cspace import PiecePlanner, prove_unsolvable
+from ..cspace.proofs import prove_blocked, prove_disc_relaxation, prove_translation_only
+from ..motion.solution import Proof, Solution, SolutionStats, Verdict
+from ..motion.world import State
+from ..riddle.riddle import Riddle
+from ..search import Budget
+from .base import Graph
+
+__all__ = [
+    "PathGraph",
+    "first_answer",
+    "lone_piece",
+    "plan_piece_alone",
+    "proof_of_impossibility",
+    "unsolvable",
+    "with_paths",
+]
+
+#: what one node of the one-piece plan is, in words (the answer's ``stats.node``)
+NODE = "one piece's free space at fixed angles, joined by turns at rotation windows"
+
+
+def proof_of_impossibility(riddle: Riddle) -> Proof | None:
+    """A sound proof that no sequence of moves solves ``riddle``, or ``None`` (which says nothing)."""
+    return prove_unsolvable(riddle)
+
+
+def unsolvable(riddle: Riddle, proof: Proof, seconds: float, planner: str = "auto") -> Solution:
+    """The answer ``unsolvable``, naming its proof."""
+    stats = SolutionStats(
+        planner=planner, search="proofs", seconds=round(seconds, 6), reason="proof", proof=proof
+    )
+    return Solution(riddle=riddle.name, status=Verdict.UNSOLVABLE, stats=stats)
+
+
+def lone_piece(riddle: Riddle) -> int | None:
+    """The index of the one piece that can move when it is the only one that has to, else ``None``.
+
+    Every other piece has no moves, and every target that does not hold at the
+    start is that piece's.
+    """
+    movable = [i for i, p in enumerate(riddle.pieces) if p.moves]
+    if len(movable) != 1:
+        return None
+    i = movable[0]
+    pid = riddle.pieces[i].id
+    others = tuple(t for t in riddle.targets if t.piece != pid)
+    if len(others) == len(riddle.targets):
+        return None
+    if others and not replace(riddle, targets=others).is_solved(riddle.start_state()):
+        return None
+    return i
+
+
+def plan_piece_alone(
+    riddle: Riddle,
+    piece: int,
+    *,
+    seconds: float | None,
+    planner: PiecePlanner | None = None,
+    roadmap: bool = True,
+) -> Solution:
+    """Plan ``piece`` to its target, everything else fixed: ``solved``, or ``gave_up`` saying why.
+
+    Without ``roadmap`` only the cheap plans (no turn, or one turn at an end); a
+    ``planner`` kept between calls reuses its free regions.
+    """
+    target = next(t for t in riddle.targets if t.piece == riddle.pieces[piece].id)
+    planner = planner or PiecePlanner(riddle, piece)
+    t0 = time.perf_counter()
+    plan = planner.plan(riddle.start_state(), target, seconds, roadmap=roadmap)
+    took = round(time.perf_counter() - t0, 6)
+    stats = SolutionStats(
+        planner="auto",
+        search=f"one piece ({plan.stage})",
+        seconds=took,
+        reason="goal" if plan else ("seconds" if plan.reason == "budget" else "exhausted"),
+        node=NODE,
+    )
+    model = "one piece in continuous space: straight legs at fixed angles, turns at rotation windows"
+    if plan:
+        return Solution.from_moves(
+            riddle, list(plan.moves), status=Verdict.SOLVED, stats=stats, model=model
+        )
+    return Solution(riddle=riddle.name, status=Verdict.GAVE_UP, stats=stats, model=model)
+
+
+def first_answer(
+    riddle: Riddle, budget: Budget, *, plan_alone: bool = True
+) -> tuple[Solution | None, float]:
+    """``auto``'s answer before any search, if it has one, and the seconds spent asking.
+
+    ``unsolvable`` with a proof; or (with ``plan_alone``), when one piece alone has
+    to move, its plan (``solved``), or ``gave_up`` when planning used the whole
+    time budget.  ``None`` when the search has to decide (a one-piece plan not
+    found is no proof: the search still tries).  For one piece the cheapest
+    proofs come first, then the cheap plans, then the disc relaxation, then the
+    roadmap: a riddle solved by a straight path never pays for the dearer proof.
+    """
+    t0 = time.perf_counter()
+    try:
+        return _first_answer(riddle, budget, plan_alone, t0)
+    except KeyboardInterrupt:  # Ctrl-C while planning: stop cleanly, as a search does
+        stats = SolutionStats(
+            planner="auto", search="one piece", seconds=round(time.perf_counter() - t0, 6),
+            reason="interrupted", node=NODE,
+        )  # fmt: skip
+        return Solution(riddle=riddle.name, status=Verdict.GAVE_UP, stats=stats), 0.0
+
+
+def _first_answer(
+    riddle: Riddle, budget: Budget, plan_alone: bool, t0: float
+) -> tuple[Solution | None, float]:
+    def spent() -> float:
+        return time.perf_counter() - t0
+
+    def left() -> float | None:
+        return None if budget.seconds is None else max(budget.seconds - spent(), 0.0)
+
+    i = lone_piece(riddle) if plan_alone else None
+    if i is None:
+        proof = proof_of_impossibility(riddle)
+        return (None if proof is None else unsolvable(riddle, proof, spent())), spent()
+    for prover in (prove_blocked, prove_translation_only):
+        proof = prover(riddle)
+        if proof is not None:
+            return unsolvable(riddle, proof, spent()), spent()
+    planner = PiecePlanner(riddle, i)
+    sol = plan_piece_alone(riddle, i, seconds=left(), planner=planner, roadmap=False)
+    if sol:
+        return replace(sol, stats=replace(sol.stats, seconds=round(spent(), 6))), spent()
+    proof = prove_disc_relaxation(riddle)
+    if proof is not None:
+        return unsolvable(riddle, proof, spent()), spent()
+    sol = plan_piece_alone(riddle, i, seconds=left(), planner=planner)
+    if sol or (sol.stats is not None and sol.stats.reason == "seconds"):
+        return replace(sol, stats=replace(sol.stats, seconds=round(spent(), 6))), spent()
+    return None, spent()
+
+
+#: seconds one plan of the main piece may take inside a search (a plan per layout of the others)
+PATH_SECONDS = 0.05
+
+
+def paths_apply(riddle: Riddle) -> bool:
+    """Whether a search may use one-piece paths: a main piece with a target, and others that move."""
+    main = riddle.main
+    if main is None or not main.moves or not any(t.piece == main.id for t in riddle.targets):
+        return False
+    return any(p.moves for p in riddle.pieces if p.id != main.id)
+
+
+@dataclass(frozen=True)
+class PathGraph(Graph):
+    """A graph whose nodes also lead, along one planned path, to the main piece at its target.
+
+    Besides the graph's own moves, a node gets one more edge: the main piece's
+    plan to its target with every other piece where it stands
+    (:class:`~displace.cspace.PiecePlanner`: legs at fixed angles, turns in
+    rotation windows, stops where nothing touches), a tuple of moves that costs one
+    per move.  Only the cheap plans are tried (no turn, or one turn at an end: the
+    roadmap costs too much per node), once per layout of the other pieces (the free
+    space depends on nothing else), at most :data:`PATH_SECONDS` each.
+    """
+
+    planner: PiecePlanner | None = None
+    tried: dict = field(default_factory=dict)
+
+    def successors(self, state: State) -> Iterable[tuple[Any, State, float]]:
+        out = list(super().successors(state))
+        planner = self.planner
+        assert planner is not None
+        i = planner.index
+        riddle = planner.riddle
+        others = tuple(
+            (round(p.x, 9), round(p.y, 9), round(p.angle % 360.0, 6))
+            for j, p in enumerate(state)
+            if j != i
+        )
+        if others in self.tried or riddle.is_solved(state):
+            return out
+        target = next(t for t in riddle.targets if t.piece == planner.piece.id)
+        plan = planner.plan(state, target, PATH_SECONDS, roadmap=False)
+        self.tried[others] = bool(plan)
+        if plan and len(plan.moves) > 1:
+            end = (*state[:i], plan.end, *state[i + 1 :])
+            out.append((tuple(plan.moves), end, self.step_cost * len(plan.moves)))
+        return out
+
+
+def with_paths(graph: Graph, riddle: Riddle) -> PathGraph:
+    """``graph`` with the main piece's planned paths to its target as extra edges."""
+    assert riddle.main is not None
+    planner = PiecePlanner(riddle, riddle.main.id, world=graph.generator.world)
+    model = graph.model or graph.generator.model.describe(riddle.rotation_step)
+    return PathGraph(
+        graph.generator, graph.key, graph.step_cost, graph.metric,
+        graph.node + "; the main piece also goes to its target along one planned path",
+        model + "; and the main piece's planned path to its target (legs and turns)",
+        planner=planner,
+    )  # fmt: skip
