@@ -45,8 +45,10 @@ FORBIDDEN = {
     # generic search knows no riddles
     "search": {"geometry", "riddle", "motion"},
 }
-#: imports between two packages of one layer, each with its reason (none so far)
-SAME_FLOOR: dict[tuple[str, str], str] = {}
+#: imports between two packages of one layer, each with its reason
+SAME_FLOOR: dict[tuple[str, str], str] = {
+    ("cli", "web"): "`displace serve` starts the web server (web/serve.py), imported in the command",
+}
 
 #: numpy calls that compute geometry (edges, angles, lengths, cross products)
 GEOMETRY_CALLS = {"cross", "hypot", "arctan2", "roll", "cos", "sin", "linalg"}

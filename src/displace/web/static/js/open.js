@@ -1,0 +1,74 @@
+// Open: the bundled riddles, a file, or a pasted document.
+
+import { getJSON, postJSON } from "./api.js";
+import { app, showProblems, toast } from "./app.js";
+
+async function openDocument(text, ul) {
+  let doc;
+  try {
+    doc = JSON.parse(text);
+  } catch (e) {
+    showProblems(ul, [{ severity: "error", path: "", message: `not JSON: ${e.message}` }]);
+    return;
+  }
+  const check = await postJSON("/api/validate", doc);
+  showProblems(ul, check.problems);
+  if (check.valid) app.open(doc, null);
+}
+
+/** The first sentence of a description ("Rush Hour (Nob Yoshigahara; ThinkFun): ..."), at most 200 characters. */
+function firstSentence(text) {
+  let depth = 0;
+  let end = text.length;
+  for (let k = 0; k < text.length; k++) {
+    const c = text[k];
+    if (c === "(") depth++;
+    else if (c === ")") depth = Math.max(0, depth - 1);
+    else if (".!?".includes(c) && depth === 0 && /^\s+[A-Z]/.test(text.slice(k + 1, k + 3))) { end = k + 1; break; }
+  }
+  const s = text.slice(0, end);
+  return s.length > 200 ? s.slice(0, 199) + "…" : s;
+}
+
+export function initOpen() {
+  const tbody = document.querySelector("#riddle-list tbody");
+  const filter = document.getElementById("riddle-filter");
+  const ul = document.getElementById("open-problems");
+  let all = [];
+  const render = () => {
+    const q = filter.value.trim().toLowerCase();
+    tbody.replaceChildren();
+    for (const r of all) {
+      if (q && !(r.name + " " + r.description).toLowerCase().includes(q)) continue;
+      const tr = document.createElement("tr");
+      tr.dataset.name = r.name;
+      const first = firstSentence(r.description);
+      for (const v of [r.name, r.pieces, r.walls, first]) {
+        const td = document.createElement("td");
+        td.textContent = v;
+        tr.append(td);
+      }
+      tr.addEventListener("click", async () => {
+        try {
+          app.open(await getJSON(`/api/riddles/${r.name}`), r.name);
+        } catch (e) { toast(e.message, true); }
+      });
+      tbody.append(tr);
+    }
+  };
+  getJSON("/api/riddles").then((list) => { all = list; render(); }).catch((e) => toast(e.message, true));
+  filter.addEventListener("input", render);
+  document.getElementById("riddle-file").addEventListener("change", async (e) => {
+    const f = e.target.files[0];
+    if (!f) return;
+    if (f.size > 4 * 1024 * 1024) {
+      showProblems(ul, [{ severity: "error", path: "", message: `the file is ${f.size} bytes; the limit is 4 MiB` }]);
+      return;
+    }
+    await openDocument(await f.text(), ul).catch((err) => toast(err.message, true));
+    e.target.value = "";
+  });
+  document.getElementById("paste-open").addEventListener("click", () => {
+    openDocument(document.getElementById("riddle-paste").value, ul).catch((err) => toast(err.message, true));
+  });
+}

@@ -1,0 +1,201 @@
+"""The page in a real browser (Debian's Chromium, driven by Playwright): open, solve,
+watch, draw, download and play, as a person would."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from displace.web import library
+
+
+def to_screen(page, svg: str, x: float, y: float) -> tuple[float, float]:
+    """Page coordinates of the world point (x, y) in the SVG ``svg``."""
+    return tuple(
+        page.evaluate(
+            """([sel, x, y]) => {
+                const g = document.querySelector(sel + " g.world");
+                const p = new DOMPoint(x, y).matrixTransform(g.getScreenCTM());
+                return [p.x, p.y];
+            }""",
+            [svg, x, y],
+        )
+    )
+
+
+def click(page, svg: str, x: float, y: float) -> None:
+    page.mouse.click(*to_screen(page, svg, x, y))
+
+
+def drag(page, svg: str, a: tuple[float, float], b: tuple[float, float], steps: int = 12) -> None:
+    page.mouse.move(*to_screen(page, svg, *a))
+    page.mouse.down()
+    page.mouse.move(*to_screen(page, svg, *b), steps=steps)
+    page.wait_for_timeout(300)  # the server's travel answers arrive while the pointer moves
+    page.mouse.move(*to_screen(page, svg, *b), steps=2)
+    page.mouse.up()
+
+
+def pose_of(page, svg: str, piece: str) -> list[float]:
+    text = page.get_attribute(f"{svg} g.piece[data-id='{piece}']", "data-pose")
+    return [float(v) for v in text.split()]
+
+
+def open_page(page, query: str = "") -> None:
+    page.goto(page.base_url + "/" + query)
+    page.wait_for_selector("body[data-ready=true]")
+
+
+def test_open_solve_and_watch_a_bundled_riddle(page):
+    open_page(page)
+    page.click("#riddle-list tr[data-name='thesis/obstacles-2']")
+    page.wait_for_selector("#view-solve:not([hidden])")
+    assert "obstacles-2" in page.url
+    page.click("#solve")
+    page.wait_for_selector("#verdict:not([hidden])", timeout=60_000)
+    assert page.get_attribute("#verdict", "data-kind") == "solved"
+    assert page.inner_text("#verdict .title").startswith("Solved in")
+    moves = page.locator("#move-list li")
+    assert moves.count() >= 1
+    page.select_option("#speed", "4")
+    page.wait_for_selector("#watch-svg[data-frame=end]", timeout=30_000)
+    target = library.bundled_document("thesis/obstacles-2")["targets"][0]["anchor"]
+    x, y, _ = pose_of(page, "#watch-svg", "M")
+    assert (x, y) == pytest.approx(tuple(target), abs=1e-6)
+    # the last move is the one highlighted, and its piece with it
+    assert "current" in moves.nth(moves.count() - 1).get_attribute("class")
+    # stepping back leaves the target
+    page.click("#step-back")
+    assert pose_of(page, "#watch-svg", "M")[:2] != pytest.approx(tuple(target), abs=1e-6)
+    # the server draws the GIF
+    with page.expect_download() as dl:
+        page.click("#download-gif")
+    assert dl.value.suggested_filename == "obstacles-2.gif"
+    with open(dl.value.path(), "rb") as fh:
+        assert fh.read(6) == b"GIF89a"
+
+
+def test_cancel_stops_a_long_solve_and_says_so(page):
+    open_page(page, "?riddle=thesis/obstacles-12")
+    page.select_option("#planner", "plist")  # far slower than its time limit here
+    page.click("#solve")
+    page.wait_for_function(
+        "/expanded/.test(document.querySelector('#progress .text').textContent)"
+        " && !/^0 expanded/.test(document.querySelector('#progress .text').textContent)"
+    )
+    page.click("#cancel")
+    page.wait_for_selector("#verdict:not([hidden])", timeout=20_000)
+    assert page.get_attribute("#verdict", "data-kind") == "cancelled"
+    assert "nothing was proven" in page.inner_text("#verdict")
+
+
+def test_address_opens_a_riddle_at_once(page):
+    open_page(page, "?riddle=thesis/obstacles-8")
+    assert page.is_visible("#view-solve")
+    assert page.inner_text("#current") == "thesis/obstacles-8"
+    assert page.locator("#watch-svg g.piece").count() == 9
+
+
+def test_draw_a_riddle_by_clicks_solve_and_download_it(page, tmp_path):
+    open_page(page, "?view=draw")
+    svg = "#draw-svg"
+    page.select_option("#draw-kind", "border")
+    page.click("[data-tool=polygon]")
+    for x, y in [(0, 0), (10, 0), (10, 6), (0, 6), (0, 0)]:
+        click(page, svg, x, y)
+    page.select_option("#draw-kind", "piece")
+    page.click("[data-tool=rect]")
+    click(page, svg, 1, 2)
+    click(page, svg, 2, 4)  # the main piece M: 1 × 2
+    click(page, svg, 4, 1)
+    click(page, svg, 5, 5)  # an obstacle O1 in its way
+    assert page.get_attribute(svg, "data-pieces") == "2"
+    page.click("[data-tool=select]")
+    click(page, svg, 1.5, 3)
+    page.click("[data-tool=target]")
+    drag(page, svg, (1.5, 2.6), (8.5, 2.6))  # the ghost of M goes to its target
+    page.wait_for_selector("#draw-problems[data-valid=true]", state="attached")
+    assert page.locator("#draw-problems li").count() == 0
+    with page.expect_download() as dl:
+        page.click("#draw-download")
+    path = tmp_path / "drawn.json"
+    dl.value.save_as(path)
+    doc = json.loads(path.read_text())
+    riddle, problems = library.check_riddle(doc)
+    assert riddle is not None, problems
+    assert [p.role for p in riddle.pieces] == ["main", "obstacle"]
+    assert riddle.targets[0].anchor == (8.5, 3.0)
+    page.click("#draw-use")
+    page.wait_for_selector("#view-solve:not([hidden])")
+    page.click("#solve")
+    page.wait_for_selector("#verdict:not([hidden])", timeout=60_000)
+    assert page.get_attribute("#verdict", "data-kind") == "solved"
+
+
+def test_draw_shows_each_problem_with_its_path(page):
+    open_page(page, "?view=draw")
+    svg = "#draw-svg"
+    page.select_option("#draw-kind", "border")
+    page.click("[data-tool=rect]")
+    click(page, svg, 0, 0)
+    click(page, svg, 6, 4)
+    page.select_option("#draw-kind", "piece")
+    click(page, svg, 1, 1)
+    click(page, svg, 3, 3)
+    click(page, svg, 2, 2)
+    click(page, svg, 4, 3)  # O1 overlaps M
+    page.wait_for_selector("#draw-problems li >> text=overlaps")
+    paths = page.locator("#draw-problems li code").all_inner_texts()
+    assert "pieces[1].polygon" in paths
+    assert page.locator(f"{svg} .badge[data-path='pieces[1].polygon']").count() == 1
+    page.click("#undo")  # the overlapping piece goes again
+    page.wait_for_function(
+        "!document.querySelector(\"#draw-problems\").innerText.includes('overlaps')"
+    )
+    assert page.get_attribute(svg, "data-pieces") == "1"
+    page.click("#redo")
+    assert page.get_attribute(svg, "data-pieces") == "2"
+
+
+def test_play_a_drag_stops_at_contact(page):
+    open_page(page, "?riddle=thesis/translation&view=play")
+    svg = "#play-svg"
+    # M (anchor 2.5, 5) is dragged far right; O stands at x = 7..8, so M stops at x = 6.5
+    drag(page, svg, (2.5, 5), (13, 5))
+    page.wait_for_function("document.querySelector('#move-count').textContent === '1'")
+    x, y, angle = pose_of(page, svg, "M")
+    assert (x, y, angle) == pytest.approx((6.5, 5, 0), abs=1e-6)
+    # O slides only along x and y: a diagonal drag moves it along the dominant axis only
+    drag(page, svg, (7.5, 5), (7.9, 9))
+    page.wait_for_function("document.querySelector('#move-count').textContent === '2'")
+    ox, oy, _ = pose_of(page, svg, "O")
+    assert ox == pytest.approx(7.5) and oy == pytest.approx(7.0)  # up to the border (y = 10)
+    # the hint comes from a real solve from here, and following the hints reaches the target
+    for _ in range(6):
+        page.click("#hint")
+        page.wait_for_selector("#apply-hint:not([disabled])", timeout=30_000)
+        page.click("#apply-hint")
+        if page.get_attribute(svg, "data-solved") == "true":
+            break
+    assert page.get_attribute(svg, "data-solved") == "true"
+    assert "Solved in" in page.inner_text("#play-message")
+
+
+def test_play_turn_a_piece_by_its_handle(page):
+    open_page(page, "?riddle=thesis/rotation&view=play")
+    svg = "#play-svg"
+    click(page, svg, 7.5, 3)  # select O, which may only turn: its handle appears
+    handle = page.locator(f"{svg} circle.handle[data-piece='O']")
+    hx, hy = float(handle.get_attribute("cx")), float(handle.get_attribute("cy"))
+    r = hy - 5.0
+    drag(page, svg, (hx, hy), (7.5 - r, 5.0))  # a quarter turn counter-clockwise
+    page.wait_for_function("document.querySelector('#move-count').textContent === '1'")
+    x, y, angle = pose_of(page, svg, "O")
+    assert (x, y, angle) == pytest.approx((7.5, 5.0, 90.0), abs=1e-6)
+    assert page.inner_text("#play-moves") == "O rot +90"
+    # O is not allowed to slide: dragging its body moves nothing
+    drag(page, svg, (7.5, 5), (10, 5))
+    page.wait_for_timeout(300)
+    assert pose_of(page, svg, "O")[:2] == pytest.approx([7.5, 5.0])
+    assert page.inner_text("#move-count") == "1"

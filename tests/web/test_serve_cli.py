@@ -1,0 +1,31 @@
+"""`displace serve`: its options reach the server, and a missing web extra is a clear exit 2."""
+
+from __future__ import annotations
+
+import sys
+
+from displace.cli import main
+
+
+def test_serve_passes_its_options(monkeypatch, capsys, tmp_path):
+    import displace.web.serve as serve_module
+
+    seen = {}
+    monkeypatch.setattr(
+        serve_module, "serve", lambda host, port, **kw: seen.update(host=host, port=port, **kw)
+    )
+    db = tmp_path / "catalogue.sqlite"
+    assert (
+        main(["serve", "--host", "127.0.0.2", "--port", "8123", "--workers", "3", "--db", str(db)])
+        == 0
+    )
+    assert seen == {"host": "127.0.0.2", "port": 8123, "workers": 3, "db": db}
+    err = capsys.readouterr().err
+    assert "http://127.0.0.2:8123/" in err
+    assert "lists the bundled riddles" in err  # --db is accepted and said to be unused for now
+
+
+def test_serve_without_the_web_extra(monkeypatch, capsys):
+    monkeypatch.setitem(sys.modules, "uvicorn", None)  # import uvicorn now fails
+    assert main(["serve"]) == 2
+    assert "pip install 'displace[web]'" in capsys.readouterr().err
