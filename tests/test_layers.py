@@ -34,6 +34,7 @@ LAYERS = {
     "cleanup": 7,
     "bench": 8,
     "__init__": 8,  # the front door: load, solve, verify, ... (lazily)
+    "batch": 8.5,  # many riddles on a process pool or Dask: every answer from the front door
     "cli": 9,
     "web": 9,
     "__main__": 10,

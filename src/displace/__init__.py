@@ -120,6 +120,7 @@ def solve(
     progress: Callable[[Any], None] | None = None,
     cancel: Any = None,
     cleanup: bool = True,
+    metric: str = "moves",
 ) -> Solution:
     """Solve ``riddle`` with ``planner``; a found solution is cleaned up and verified.
 
@@ -138,6 +139,8 @@ def solve(
         verdict is ``gave_up``.
     cleanup : shorten a found solution (skipped for optimal ones, which it could
         only keep as they are).
+    metric : ``moves`` (default); ``steps`` or ``path`` with the ``auto`` planner on a
+        lattice board searched by ``bfs`` or ``dijkstra`` (:mod:`displace.lattice`).
 
     Raises
     ------
@@ -154,15 +157,28 @@ def solve(
     >>> s.status, s.stats.planner, s.stats.found_moves >= len(s.moves)
     (<Verdict.SOLVED: 'solved'>, 'flist', True)
     """
-    from .exceptions import VerificationError
+    from .exceptions import UnsupportedRiddleError, VerificationError
     from .motion.solution import Solution, Verdict
     from .planners.registry import get_planner
     from .verifier import verify_solution
 
     t0 = time.perf_counter()
     riddle = _riddle(riddle)
-    sol = get_planner(planner)(riddle).solve(
-        search=search, heuristic=heuristic, budget=budget, progress=progress, cancel=cancel
+    cls = get_planner(planner)
+    extra: dict[str, Any] = {}
+    if metric != "moves":
+        if cls.name != "auto":
+            raise UnsupportedRiddleError(
+                f"metric {metric!r}: only the auto planner counts steps or path length"
+            )
+        extra["metric"] = metric
+    sol = cls(riddle).solve(
+        search=search,
+        heuristic=heuristic,
+        budget=budget,
+        progress=progress,
+        cancel=cancel,
+        **extra,
     )
     assert sol.stats is not None
     if sol.status is not Verdict.SOLVED:

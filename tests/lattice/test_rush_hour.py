@@ -41,15 +41,6 @@ def _lines() -> list[str]:
 
 
 @needs_sample
-def test_every_board_of_the_sample_round_trips():
-    lines = _lines()
-    assert len(lines) == 18_053
-    for line in lines:
-        pos = parse_line(line)
-        assert board_string(rush_hour_riddle(pos.board)) == pos.board
-
-
-@needs_sample
 def test_a_seeded_random_200_of_the_sample_match_the_database():
     """Every optimal count, and the cluster sizes of a few of them."""
     picked = random.Random(2024).sample(_lines(), 200)

@@ -1,9 +1,9 @@
-"""Layer 9, the command line: ``displace solve|verify|render|show|list|validate|export|import|bench|serve``.
+"""Layer 9, the command line: ``displace solve|verify|render|show|list|validate|export|import|bench|serve|batch``.
 
 Each command is a thin layer over the library, in a module of its own:
-:mod:`.riddles` (list, validate), :mod:`.convert` (export, import svg|grid),
+:mod:`.riddles` (list, validate), :mod:`.convert` (export, import svg|grid|rush-hour),
 :mod:`.solve`, :mod:`.verify`, :mod:`.show`, :mod:`.render`, :mod:`.bench`,
-:mod:`.serve`; :mod:`.app` holds the typer
+:mod:`.serve`, :mod:`.batch`; :mod:`.app` holds the typer
 application and what the commands share (loading input or exiting 2, exit codes,
 printing errors).  Heavy modules (numpy, shapely, Pillow) are imported inside the
 commands, so the command line starts fast.  Exit codes: 0 success, 1 a negative
@@ -15,7 +15,7 @@ from .app import app, main
 
 # each module registers its commands, in the order `displace --help` lists them
 # isort: off
-from . import riddles, convert, show, solve, render, verify, bench, serve  # noqa: F401
+from . import riddles, convert, show, solve, render, verify, bench, serve, batch  # noqa: F401
 # isort: on
 
 __all__ = ["app", "main"]

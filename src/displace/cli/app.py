@@ -18,6 +18,7 @@ __all__ = [
     "app",
     "bench_app",
     "check_names",
+    "check_solver_names",
     "console",
     "draw_solution",
     "fail",
@@ -70,6 +71,20 @@ def check_names(**lookups: Callable[[], object]) -> None:
             lookup()
         except UnknownNameError as exc:
             raise fail(str(exc)) from None
+
+
+def check_solver_names(planner: str, search: str | None, heuristic: str | None) -> None:
+    """:func:`check_names` for a planner and, when given, a search and a heuristic."""
+    from ..planners.heuristics import get_heuristic
+    from ..planners.registry import get_planner
+    from ..search import get
+
+    lookups: dict[str, Callable[[], object]] = {"planner": lambda: get_planner(planner)}
+    if search is not None:
+        lookups["search"] = lambda: get(search)
+    if heuristic is not None:
+        lookups["heuristic"] = lambda: get_heuristic(heuristic)
+    check_names(**lookups)
 
 
 def load_or_exit(source: str, *, show_warnings: bool = True) -> Riddle:

@@ -26,7 +26,8 @@ if TYPE_CHECKING:
 __all__ = ["export", "finish_import", "import_app"]
 
 import_app = typer.Typer(
-    help="Read a riddle drawn as SVG or typed as a text grid; write a riddle file.",
+    help="Read a riddle drawn as SVG, typed as a text grid or given as a Rush Hour board; "
+    "write a riddle file.",
     no_args_is_help=True,
 )
 app.add_typer(import_app, name="import")
@@ -133,6 +134,40 @@ def import_grid(
     finish_import(file, riddle, problems, output, summary)
 
 
+@import_app.command("rush-hour")
+def rush_hour(
+    board: Annotated[
+        str,
+        typer.Argument(
+            help="36 characters, the 6×6 grid row by row from the top-left: o empty, x a wall, "
+            "A the red car, other letters vehicles (a whole 'MOVES BOARD CLUSTER' line too)."
+        ),
+    ],
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="Write here instead of stdout.")
+    ] = None,
+    name: Annotated[
+        str | None, typer.Option(help="The riddle's name; default: rush-hour-BOARD.")
+    ] = None,
+) -> None:
+    """A Rush Hour board as a riddle file: the red car's target is the exit, cell size 1.
+
+    `displace export --rush-hour` writes the board back. Exit 2 for a bad board.
+    """
+    from ..lattice.rush_hour import parse_line, rush_hour_riddle
+    from ..riddle.io import dumps
+
+    try:
+        text = dumps(rush_hour_riddle(parse_line(board).board, name=name))
+    except ValueError as exc:
+        raise fail(f"{board}: {exc}") from None
+    if output is None:
+        sys.stdout.write(text)
+    else:
+        output.write_text(text, encoding="utf-8")
+        console(stderr=True).print(f"wrote {output}")
+
+
 def _roles_file(path: Path) -> Any:
     """A roles file as :class:`~displace.riddle.colour_roles.ColourRoles`, or exit 2 saying why."""
     import json
@@ -164,12 +199,20 @@ def export(
         Path | None,
         typer.Option("--svg", help="Also write the riddle as an SVG drawing that `import svg` reads."),
     ] = None,
+    rush_hour: Annotated[
+        bool,
+        typer.Option(
+            "--rush-hour", help="Write the 36-character board of a Rush Hour riddle instead."
+        ),
+    ] = False,
 ) -> None:
     """Print (or write) the riddle file of a bundled riddle or any riddle file.
 
     With --grid, the riddle as a text grid (when it fits one); with --svg, also as a
-    drawing in the thesis's colours that `displace import svg` reads back.
+    drawing in the thesis's colours that `displace import svg` reads back; with
+    --rush-hour, the board that `displace import rush-hour` reads back.
     """
+    from ..lattice.rush_hour import board_string
     from ..render.grid_text import grid_text
     from ..riddle.io import dumps
 
@@ -181,7 +224,12 @@ def export(
         console(stderr=True).print(f"wrote {svg}")
         if not grid and output is None:
             return
-    text = _written(name, riddle, grid_text, "a grid") if grid else dumps(riddle)
+    if rush_hour:
+        text = _written(name, riddle, board_string, "a Rush Hour board") + "\n"
+    elif grid:
+        text = _written(name, riddle, grid_text, "a grid")
+    else:
+        text = dumps(riddle)
     if output is None:
         sys.stdout.write(text)
     else:

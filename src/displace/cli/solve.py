@@ -8,7 +8,16 @@ from typing import Annotated, Any
 
 import typer
 
-from .app import EXIT, RiddleArg, app, check_names, console, draw_solution, fail, load_or_exit
+from .app import (
+    EXIT,
+    RiddleArg,
+    app,
+    check_solver_names,
+    console,
+    draw_solution,
+    fail,
+    load_or_exit,
+)
 
 
 @app.command()
@@ -51,6 +60,19 @@ def solve(
         Path | None,
         typer.Option(help="Write a picture of the solution: .png, .svg or .pdf."),
     ] = None,
+    portfolio: Annotated[
+        bool,
+        typer.Option(
+            help="Race several planner/search pairs in worker processes; the first verified "
+            "answer wins and the others are stopped."
+        ),
+    ] = False,
+    best: Annotated[
+        bool,
+        typer.Option(
+            help="With --portfolio: let every member finish (within the time limit), keep the best."
+        ),
+    ] = False,
 ) -> None:
     """Solve a riddle: print the moves, the verdict and the statistics.
 
@@ -58,39 +80,25 @@ def solve(
     input, 3 gave up: a limit was reached (or Ctrl-C), or the move model was
     searched to the end without an answer (no proof either way).
     """
-    from .. import solve as run
-    from ..planners.heuristics import get_heuristic
-    from ..planners.registry import get_planner
     from ..render.output import ANIMATION_CHOICES, PICTURE_SUFFIXES
-    from ..search import Budget, get
 
-    lookups: dict[str, Any] = {"planner": lambda: get_planner(planner)}
-    if search is not None:
-        lookups["search"] = lambda: get(search)
-    if heuristic is not None:
-        lookups["heuristic"] = lambda: get_heuristic(heuristic)
-    check_names(**lookups)
+    if portfolio and (planner != "auto" or search or heuristic):
+        raise fail(
+            "--portfolio picks the planners and searches: drop --planner/--search/--heuristic"
+        )
+    check_solver_names(planner, search, heuristic)
     if animate is not None and animate.suffix.lower() not in ANIMATION_CHOICES:
         raise fail(f"{animate}: an animation is a {', '.join(ANIMATION_CHOICES)} file")
     if picture is not None and picture.suffix.lower() not in PICTURE_SUFFIXES:
         raise fail(f"{picture}: a picture is a .png, .svg or .pdf file")
     r = load_or_exit(riddle)
     err = console(stderr=True)
-    budget = Budget(seconds=time_limit or None, nodes=max_nodes, memory_mb=memory_limit)
-    progress, status = _progress(err)
-    try:
-        sol = run(
-            r,
-            planner=planner.lower(),
-            search=search.lower() if search else None,
-            heuristic=heuristic,
-            budget=budget,
-            progress=progress,
-            cleanup=cleanup,
+    if portfolio:
+        sol = _race(r, time_limit or None, max_nodes, best, err)
+    else:
+        sol = _solve_one(
+            r, planner, search, heuristic, time_limit, max_nodes, memory_limit, cleanup, err
         )
-    finally:
-        if status is not None:
-            status.stop()
     if output is not None:
         output.write_text(sol.dumps(), encoding="utf-8")
     if as_json:
@@ -106,6 +114,60 @@ def solve(
         if not sol:
             break  # "no solution to draw" is said once
     raise typer.Exit(EXIT[sol.status])
+
+
+def _solve_one(
+    r: Any,
+    planner: str,
+    search: str | None,
+    heuristic: str | None,
+    time_limit: float,
+    max_nodes: int | None,
+    memory_limit: float | None,
+    cleanup: bool,
+    err: Any,
+) -> Any:
+    """One planner and search in this process, with a spinner on a terminal."""
+    from .. import solve as run
+    from ..search import Budget
+
+    budget = Budget(seconds=time_limit or None, nodes=max_nodes, memory_mb=memory_limit)
+    progress, status = _progress(err)
+    try:
+        sol = run(
+            r,
+            planner=planner.lower(),
+            search=search.lower() if search else None,
+            heuristic=heuristic,
+            budget=budget,
+            progress=progress,
+            cleanup=cleanup,
+        )
+    finally:
+        if status is not None:
+            status.stop()
+    return sol
+
+
+def _race(r: Any, seconds: float | None, nodes: int | None, best: bool, err: Any) -> Any:
+    """``--portfolio``: the members race in worker processes; say who won and how the rest ended."""
+    from ..batch.portfolio import PORTFOLIO, solve_portfolio
+
+    racing = f"racing {len(PORTFOLIO)} planner/search pairs…"
+    status = err.status(racing) if err.is_terminal else None
+    if status is not None:
+        status.start()
+    try:
+        answer = solve_portfolio(r, time_limit=seconds, max_nodes=nodes, best=best)
+    finally:
+        if status is not None:
+            status.stop()
+    ends = ", ".join(
+        f"{p}/{s or 'default'} " + ("[bold]won[/bold]" if (p, s) == answer.winner else e)
+        for (p, s), e in answer.ends.items()
+    )
+    err.print(f"portfolio: {ends}")
+    return answer.solution
 
 
 def _progress(err: Any) -> tuple[Any, Any]:
@@ -148,8 +210,10 @@ def print_solution(riddle: Any, sol: Any) -> None:
         )
         out.print(f"  move model: {sol.model}", markup=False)
     else:
-        why = "interrupted (Ctrl-C)" if st.reason in ("interrupted", "cancelled") else (
-            f"its {st.reason} limit was reached"
+        why = (
+            "interrupted (Ctrl-C)"
+            if st.reason in ("interrupted", "cancelled")
+            else (f"its {st.reason} limit was reached")
         )
         out.print(f"[yellow]gave up[/yellow] {riddle.name}: {why}; nothing was proven")
     tail = ""

@@ -31,6 +31,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from ..exceptions import UnsupportedRiddleError
 from ..riddle.format import FORMAT
 from ..riddle.riddle import Piece, Riddle, Target, Wall
 from .cells import Cell, polygon_cells, to_units
@@ -170,7 +171,7 @@ def rush_hour_document(board: str, *, name: str | None = None) -> dict[str, Any]
 
 
 def board_string(riddle: Riddle) -> str:
-    """The 36-character board of a Rush Hour riddle; raises ``ValueError`` if it is not one.
+    """The 36-character board of a Rush Hour riddle; raises :class:`~displace.exceptions.UnsupportedRiddleError` if it is not one.
 
     Reads the geometry (not the name or the description): a 6×6 border of unit
     cells, walls of whole cells, vehicles of one letter each, 1 cell wide and 2 or
@@ -180,23 +181,23 @@ def board_string(riddle: Riddle) -> str:
     if to_units(riddle.border, (1.0, 1.0), (0.0, 0.0), riddle.tol.eps) is None or set(
         riddle.border
     ) != set(_rect(0.0, 0.0, float(SIZE), float(SIZE))):
-        raise ValueError(f"riddle {riddle.name!r}: a Rush Hour border is the square [0, {SIZE}]²")
+        raise UnsupportedRiddleError(f"riddle {riddle.name!r}: a Rush Hour border is the square [0, {SIZE}]²")
     grid = [_EMPTY] * (SIZE * SIZE)
 
     def cells_of(what: str, polygon: tuple[tuple[float, float], ...]) -> set[Cell]:
         units = to_units(polygon, (1.0, 1.0), (0.0, 0.0), riddle.tol.eps)
         if units is None:
-            raise ValueError(f"riddle {riddle.name!r}: {what} is not made of whole cells")
+            raise UnsupportedRiddleError(f"riddle {riddle.name!r}: {what} is not made of whole cells")
         cells = polygon_cells(units)
         if not cells or any(not (0 <= x < SIZE and 0 <= y < SIZE) for x, y in cells):
-            raise ValueError(f"riddle {riddle.name!r}: {what} is not inside the board")
+            raise UnsupportedRiddleError(f"riddle {riddle.name!r}: {what} is not inside the board")
         return cells
 
     def put(cells: set[Cell], ch: str, what: str) -> None:
         for x, y in cells:
             k = (SIZE - 1 - y) * SIZE + x
             if grid[k] != _EMPTY:
-                raise ValueError(f"riddle {riddle.name!r}: {what} overlaps {grid[k]!r}")
+                raise UnsupportedRiddleError(f"riddle {riddle.name!r}: {what} overlaps {grid[k]!r}")
             grid[k] = ch
 
     for w in riddle.walls:
@@ -204,24 +205,24 @@ def board_string(riddle: Riddle) -> str:
     for p in riddle.pieces:
         what = f"piece {p.id!r}"
         if len(p.id) != 1 or not ("A" <= p.id <= "Z"):
-            raise ValueError(f"riddle {riddle.name!r}: {what} needs a one-letter id A-Z")
+            raise UnsupportedRiddleError(f"riddle {riddle.name!r}: {what} needs a one-letter id A-Z")
         cells = cells_of(what, p.polygon)
         xs, ys = {x for x, _ in cells}, {y for _, y in cells}
         axis = "x" if len(ys) == 1 else "y"
         if min(len(xs), len(ys)) != 1 or len(cells) not in (2, 3) or p.moves != {axis}:
-            raise ValueError(
+            raise UnsupportedRiddleError(
                 f"riddle {riddle.name!r}: {what} is not a vehicle of 2 or 3 cells sliding along its length"
             )
         put(cells, p.id, what)
     red = [k for k, ch in enumerate(grid) if ch == _RED]
     if len(red) < 2 or {k // SIZE for k in red} != {EXIT_ROW}:
-        raise ValueError(f"riddle {riddle.name!r}: the red car A must lie on row {EXIT_ROW + 1}")
+        raise UnsupportedRiddleError(f"riddle {riddle.name!r}: the red car A must lie on row {EXIT_ROW + 1}")
     car = riddle.piece(_RED)
     x_exit = SIZE - len(red)  # where the car's left end is when it leaves
     left = min(x for x, _ in car.polygon)
     targets = [(t.anchor[0] - car.anchor[0], t.anchor[1] - car.anchor[1]) for t in riddle.targets]
     if [t.piece for t in riddle.targets] != [_RED] or targets != [(x_exit - left, 0.0)]:
-        raise ValueError(
+        raise UnsupportedRiddleError(
             f"riddle {riddle.name!r}: the only target must be the red car A at the right edge of its row"
         )
     return "".join(grid)
