@@ -6,6 +6,7 @@ per riddle, both medians, their ratio (new / old) and whether the answers agree
 (status and move count).
 
     python benchmarks/compare_trees.py OLD_SRC NEW_SRC [--runs 5] [--budget 30] [--riddles thesis/]
+        [--clock cpu]
 
 Example (the redesign against the commit before it)::
 
@@ -34,17 +35,21 @@ from displace.search.budget import Budget
 out = {}
 for name in [n for n in bundled_names() if n.startswith(PREFIX)]:
     riddle = load_riddle(name)
-    start = time.perf_counter()
+    start = CLOCK()
     answer = get_planner("auto")(riddle).solve(budget=Budget(seconds=BUDGET))
-    seconds = time.perf_counter() - start
+    seconds = CLOCK() - start
     status = getattr(answer.status, "value", answer.status)
     out[name] = [seconds, str(status), len(answer.moves)]
 print(json.dumps(out))
 """
 
 
-def run_tree(src: Path, budget: float, prefix: str) -> dict[str, list]:
-    code = f"import sys; sys.path.insert(0, {str(src)!r})\nBUDGET = {budget}\nPREFIX = {prefix!r}\n" + CHILD
+def run_tree(src: Path, budget: float, prefix: str, clock: str = "wall") -> dict[str, list]:
+    timer = "time.process_time" if clock == "cpu" else "time.perf_counter"
+    code = (
+        f"import sys, time; sys.path.insert(0, {str(src)!r})\nBUDGET = {budget}\n"
+        f"PREFIX = {prefix!r}\nCLOCK = {timer}\n" + CHILD
+    )
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     return json.loads(done.stdout.strip().splitlines()[-1])
 
@@ -56,11 +61,15 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--budget", type=float, default=30.0)
     parser.add_argument("--riddles", default="", help="only bundled names starting so (thesis/)")
+    parser.add_argument(
+        "--clock", choices=("wall", "cpu"), default="wall",
+        help="wall time, or the child's CPU time (steadier on a shared machine)",
+    )  # fmt: skip
     args = parser.parse_args()
     runs: dict[str, list[dict]] = {"old": [], "new": []}
     for i in range(args.runs):
         for label, src in (("old", args.old), ("new", args.new)):
-            runs[label].append(run_tree(src.resolve(), args.budget, args.riddles))
+            runs[label].append(run_tree(src.resolve(), args.budget, args.riddles, args.clock))
         print(f"run {i + 1}/{args.runs} done", file=sys.stderr)
     names = sorted(set(runs["old"][0]) & set(runs["new"][0]))
     print(f"{'riddle':34} {'old s':>9} {'new s':>9} {'new/old':>8}  answers")
@@ -71,7 +80,8 @@ def main() -> None:
         same = runs["old"][0][name][1:] == runs["new"][0][name][1:]
         ratios.append(new / old if old else 1.0)
         print(f"{name:34} {old:9.4f} {new:9.4f} {ratios[-1]:8.2f}  "
-              f"{'same' if same else 'DIFFER'} {runs['new'][0][name][1:]}")
+              f"{'same' if same else 'DIFFER: old ' + str(runs['old'][0][name][1:]) + ', new'} "
+              f"{runs['new'][0][name][1:]}")
     geo = statistics.geometric_mean(ratios)
     print(f"{'geometric mean of new/old':34} {'':9} {'':9} {geo:8.2f}")
 

@@ -160,7 +160,7 @@ def solve(
     from .exceptions import UnsupportedRiddleError, VerificationError
     from .motion.solution import Solution, Verdict
     from .planners.registry import get_planner
-    from .verifier import verify_solution
+    from .verifier import Verifier
 
     t0 = time.perf_counter()
     riddle = _riddle(riddle)
@@ -184,7 +184,8 @@ def solve(
     if sol.status is not Verdict.SOLVED:
         total = round(time.perf_counter() - t0, 6)
         return replace(sol, stats=replace(sol.stats, total_seconds=total))
-    report = verify_solution(riddle, sol)
+    check = Verifier(riddle)  # one set-up for the answer, the clean-up's candidates and the result
+    report = check.solution(sol)
     if not report:
         raise VerificationError(
             f"BUG: planner {planner!r} produced an invalid solution of {riddle.name!r}:\n  "
@@ -194,7 +195,7 @@ def solve(
     if cleanup and not sol.optimal:
         from .cleanup import clean_moves
 
-        moves = clean_moves(riddle, sol.moves)
+        moves = clean_moves(riddle, sol.moves, verifier=check)
         if len(moves) < found:
             sol = Solution.from_moves(
                 riddle,
@@ -205,7 +206,7 @@ def solve(
                 stats=sol.stats,
                 model=sol.model,
             )
-            report = verify_solution(riddle, sol)
+            report = check.solution(sol)
             if not report:  # pragma: no cover - clean_moves only keeps verified sequences
                 raise VerificationError("BUG: clean-up produced an invalid solution")
     assert sol.stats is not None

@@ -23,9 +23,8 @@ import time
 from collections.abc import Sequence
 
 from .motion.moves import Move, Rotate, Translate
-from .motion.solution import replay_poses
 from .riddle.riddle import Riddle
-from .verifier import verify_moves
+from .verifier import Verifier
 
 __all__ = ["clean_moves", "merge_moves"]
 
@@ -74,19 +73,36 @@ def merge_moves(moves: Sequence[Move]) -> list[Move]:
 
 
 def clean_moves(
-    riddle: Riddle, moves: Sequence[Move], *, seconds: float = 2.0, max_moves: int = 200
+    riddle: Riddle,
+    moves: Sequence[Move],
+    *,
+    seconds: float = 2.0,
+    max_moves: int = 200,
+    verifier: Verifier | None = None,
 ) -> list[Move]:
     """A shorter valid solution, each change re-verified; ``moves`` itself if nothing helps.
 
     ``seconds`` bounds the shortcut search (verification is the cost); solutions
-    longer than ``max_moves`` are only merged.
+    longer than ``max_moves`` are only merged.  ``verifier`` is the riddle's, if
+    the caller has one already (its set-up is shared by every candidate).  A
+    candidate whose moves do not even end on the targets (poses alone, no
+    sweeps) is not replayed: the verifier would reject it for that.
     """
+    check = verifier if verifier is not None else Verifier(riddle)
+    start = riddle.start_state()
+    index = {p.id: i for i, p in enumerate(riddle.pieces)}
+
+    def ends_solved(candidate: Sequence[Move]) -> bool:
+        state = list(start)
+        for m in candidate:
+            i = index.get(m.piece)
+            if i is None:
+                return True  # the verifier names the unknown piece
+            state[i] = m.apply(state[i])
+        return riddle.is_solved(tuple(state))
 
     def valid(candidate: Sequence[Move]) -> bool:
-        # a candidate that no longer ends on the targets needs no sweeps to be refused
-        if not riddle.is_solved(replay_poses(riddle, candidate)[-1]):
-            return False
-        return bool(verify_moves(riddle, candidate))
+        return ends_solved(candidate) and bool(check.moves(candidate))
 
     best = list(moves)
     merged = merge_moves(best)

@@ -9,7 +9,7 @@ import pytest
 from lattice_cases import notched_riddle, random_keys
 
 from displace.lattice.board import compile_board
-from displace.lattice.search import PROOF, explore, solve
+from displace.lattice.search import GOAL_SIDE_SHARE, PROOF, explore, solve
 from displace.lattice.tiles import HARDEST_8_PUZZLE, tile_riddle
 from displace.motion.solution import Solution, replay_poses
 from displace.riddle.io import load as load_riddle
@@ -78,6 +78,8 @@ def test_an_unsolvable_8_puzzle_is_proven_so_by_exhausting_its_component():
     res = solve(compile_board(tile_riddle("213456780")), progress=seen.append)
     assert res.status is SearchStatus.EXHAUSTED and not res and res.proof == PROOF
     assert res.cluster == 181_440  # 9!/2: one parity class of the 8-puzzle
+    # the start's side is exhausted; the goal's side costs at most its share more
+    assert res.stats.expanded <= res.cluster * (1 + 1 / GOAL_SIDE_SHARE)
     assert res.cost is None and res.moves == ()
     assert seen and all(s.reason == "running" for s in seen)  # the search runs for > 0.5 s
 

@@ -1,4 +1,4 @@
-"""``displace bench thesis|ompl|ompl-app|scaling``: the benchmarks of :mod:`displace.bench`, printed and written."""
+"""``displace bench thesis|ompl|ompl-app|scaling|speed``: the benchmarks of :mod:`displace.bench`, printed and written."""
 
 from __future__ import annotations
 
@@ -143,3 +143,17 @@ def bench_scaling(
         counts, seeds=seeds, budget_s=budget, out_dir=out, walk_per_piece=walk_per_piece, log=_log
     )
     console().print(text, markup=False)
+
+
+@bench_app.command("speed")
+def bench_speed(
+    runs: Annotated[int, typer.Option(help="Runs per riddle (a fresh riddle each).", min=1)] = 5,
+    out: Annotated[Path, typer.Option(help="Directory for the TXT and JSON.")] = RESULTS,
+) -> None:
+    """Issue 14's table: solve seconds of small riddles and sliding-block puzzles against their goals."""
+    from ..bench import speed
+
+    rows = speed.run_speed(runs=runs, log=_log)
+    console().print(speed.format_speed(rows), markup=False)
+    for p in speed.write_speed(rows, out):
+        console().print(f"wrote {p}", markup=False)

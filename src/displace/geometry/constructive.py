@@ -157,14 +157,21 @@ def clip_halfplane(polygon: ArrayLike, point: ArrayLike, normal: ArrayLike) -> A
     [[0.0, 0.0], [1.0, 0.0], [1.0, 2.0], [0.0, 2.0]]
     """
     p = as_points(polygon)
-    side = (p - np.asarray(point, dtype=np.float64)) @ np.asarray(normal, dtype=np.float64)
-    out: list[Array] = []
-    for i in range(len(p)):
-        j = (i + 1) % len(p)
-        if side[i] <= 0:
-            out.append(p[i])
-        if (side[i] < 0 < side[j]) or (side[j] < 0 < side[i]):
-            out.append(p[i] + (p[j] - p[i]) * (side[i] / (side[i] - side[j])))
+    sides = (
+        (p - np.asarray(point, dtype=np.float64)) @ np.asarray(normal, dtype=np.float64)
+    ).tolist()
+    pts = p.tolist()  # plain floats from here: the same arithmetic, without numpy's per-item cost
+    n = len(pts)
+    out: list[tuple[float, float]] = []
+    for i in range(n):
+        j = (i + 1) % n
+        si, sj = sides[i], sides[j]
+        (xi, yi), (xj, yj) = pts[i], pts[j]
+        if si <= 0:
+            out.append((xi, yi))
+        if (si < 0 < sj) or (sj < 0 < si):
+            t = si / (si - sj)
+            out.append((xi + (xj - xi) * t, yi + (yj - yi) * t))
     return np.array(out, dtype=np.float64).reshape(-1, 2)
 
 

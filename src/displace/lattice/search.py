@@ -3,8 +3,10 @@
 * :func:`solve` — the optimal solution in a metric, or a proof that none exists.
   When the targets determine the whole goal state (:attr:`Board.goal_key`, e.g.
   the 8-puzzle with every tile targeted) it searches from both ends, a level at
-  a time on the side with the smaller frontier, and stops at the first state
-  both sides have reached (optimal: see :func:`_bidirectional`); otherwise it
+  a time on the side with the smaller frontier (the goal's side kept to an
+  eighth of the states, so that an unsolvable riddle costs little more than a
+  forward search), and stops at the first state both sides have reached
+  (optimal: see :func:`_bidirectional`); otherwise it
   searches forward against the set of goal states (Klotski's main block, Rush
   Hour's red car).  A search that runs out of states has explored a whole
   connected component of the complete lattice graph without meeting a goal: a
@@ -49,10 +51,13 @@ from ..search.result import Reason, SearchStatus, Stats, Tally
 from .board import Board
 from .expand import Successors, check_metric, moves_along, successor_function
 
-__all__ = ["POLL_EVERY", "PROOF", "Cluster", "LatticeResult", "explore", "solve"]
+__all__ = ["GOAL_SIDE_SHARE", "POLL_EVERY", "PROOF", "Cluster", "LatticeResult", "explore", "solve"]
 
 #: expansions between two polls of the budget
 POLL_EVERY = 256
+
+#: the start's side of a bidirectional search reaches at least this many times the goal side's states
+GOAL_SIDE_SHARE = 8
 
 #: the name of the proof an exhausted lattice search gives (issue 12's proof kinds)
 PROOF = "lattice-exhausted"
@@ -338,6 +343,13 @@ def _forward(level: _Level, board: Board, start: int) -> tuple[list[int] | None,
 def _bidirectional(level: _Level, start: int, goal: int) -> tuple[list[int] | None, int]:
     """Breadth-first from both ends, a level at a time on the side with the smaller frontier.
 
+    The goal's side is expanded only while it has reached at most
+    1 / :data:`GOAL_SIDE_SHARE` as many states as the start's side: when the two
+    ends lie in different components (an unsolvable riddle) the start's side is
+    exhausted at a cost of at most that share more than a forward search alone
+    (two sides grown alike would cost nearly twice as much: 297,528 expansions
+    instead of 198,842 on an unsolvable 8-puzzle), while a solvable one meets a
+    few levels past the middle (15,120 instead of 10,072 on the hardest).
     Relies on every move having its reverse (the backward side expands with the
     same successors).  The first state generated on one side that the other side
     has already reached closes a shortest path: while no state is on both sides,
@@ -349,12 +361,12 @@ def _bidirectional(level: _Level, start: int, goal: int) -> tuple[list[int] | No
         return [start], 1
     ff, bf = [start], [goal]
     while ff and bf:
-        if len(ff) <= len(bf):
-            level.distinct = len(bwd)
-            ff, meet = level.expand(ff, fwd, other=bwd)
-        else:
+        if len(bf) < len(ff) and len(bwd) * GOAL_SIDE_SHARE <= len(fwd):
             level.distinct = len(fwd)
             bf, meet = level.expand(bf, bwd, other=fwd)
+        else:
+            level.distinct = len(bwd)
+            ff, meet = level.expand(ff, fwd, other=bwd)
         level.meter.tally.distinct = len(fwd) + len(bwd)
         if meet is not None:
             return _chain(fwd, meet)[::-1] + _chain(bwd, meet)[1:], 0

@@ -131,7 +131,7 @@ class Corridors:
             ):
                 self._corridors[key] = None
                 return None
-            start = [part.points for part in self._body(i, p).parts]
+            start = self._placed(i, p)
             legs = self._legs(state, i, way)
             hit = swept_region(
                 start, [(bx - ax, by - ay) for (ax, ay), (bx, by) in itertools.pairwise(legs)]
@@ -141,14 +141,18 @@ class Corridors:
             self._corridors[key] = hit
         return hit
 
+    def _placed(self, j: int, pose: Pose) -> list[list[tuple[float, float]]]:
+        """Piece ``j``'s convex parts at ``pose``: their points alone (what a corridor sweeps)."""
+        turn = pose.angle - self.world.riddle.pieces[j].angle
+        to = (pose.x, pose.y)
+        return [placed(local, (0.0, 0.0), turn, to) for local in self._local[j]]
+
     def _body(self, j: int, pose: Pose) -> Region:
         """Piece ``j``'s convex parts at ``pose`` as a plain-Python region (no kernel shape needed)."""
         key = (j, pose)
         hit = self._bodies.get(key)
         if hit is None:
-            turn = pose.angle - self.world.riddle.pieces[j].angle
-            to = (pose.x, pose.y)
-            hit = Region.of(placed(local, (0.0, 0.0), turn, to) for local in self._local[j])
+            hit = Region.of(self._placed(j, pose))
             if len(self._bodies) > 200_000:
                 self._bodies.clear()
             self._bodies[key] = hit

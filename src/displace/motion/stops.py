@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -57,10 +58,6 @@ class Stops:
         self.lattice = gen.lattice
         self.extra_stops = extra_stops
         self._clearing: dict[tuple, list[float]] = {}  # clearing turns by the poses they depend on
-        static_pts = np.concatenate([np.concatenate(s.parts) for s in self.world.static])
-        self._static_coords = (np.unique(static_pts[:, 0]), np.unique(static_pts[:, 1]))
-        # the directions of each piece's long edges, at its start angle (for "align" turns)
-        self._edge_angles = [long_edge_directions(p.polygon) for p in self.riddle.pieces]
         # the model's kinds as flags: enum members are slow to look up in the hot loops
         stops, turns = self.model.slide_stops, self.model.rotations
         self._at_contact = SlideStop.CONTACT in stops
@@ -86,6 +83,17 @@ class Stops:
                 i for i, p in enumerate(self.riddle.pieces)
                 if len(self.world.start_shapes[i].parts) > 1
             ]  # fmt: skip
+
+    @cached_property
+    def _static_coords(self) -> tuple[np.ndarray, np.ndarray]:
+        """The walls' and the outside's vertex coordinates along x and along y (for "align" stops)."""
+        static_pts = np.concatenate([np.concatenate(s.parts) for s in self.world.static])
+        return np.unique(static_pts[:, 0]), np.unique(static_pts[:, 1])
+
+    @cached_property
+    def _edge_angles(self) -> list[np.ndarray]:
+        """The directions of each piece's long edges at its start angle (for "align" turns)."""
+        return [long_edge_directions(p.polygon) for p in self.riddle.pieces]
 
     def _coords(self, state: State, i: int, axis: int) -> np.ndarray:
         """Edge coordinates along ``axis`` of everything but piece ``i``."""
@@ -186,6 +194,28 @@ class Stops:
             beyond = bottoms[bottoms[:, across] * side >= reach.max() - self.eps]
             out += ((beyond[:, axis] - lead_at) * sign).tolist()
         return out
+
+    def may_turn(self, i: int, state: State) -> bool:
+        """Whether :meth:`turns` can give piece ``i`` any turn at ``state``, whatever its free angles.
+
+        Not when the model only turns pieces to their target angle and this one is
+        there, or only turns obstacles out of a targeted piece's way and this one is
+        in none: then the kernel's free-turn query (the costly one) is not asked.
+        """
+        if self._by_step or self._to_contact or self._to_align:
+            return True
+        target = self.targets.get(i)
+        if self._to_target and target is not None and target.angle is not None:
+            delta = (target.angle - state[i].angle) % 360.0
+            if 1e-7 < delta < 360.0 - 1e-7:
+                return True
+        piece = self.riddle.pieces[i]
+        fixed = not (piece.can_slide_x or piece.can_slide_y)
+        if self._to_clear or (self._to_clear_fixed and fixed):
+            return i not in self.targets and any(
+                self.gen.corridors.blocks(state, k, i) for k in self.targets
+            )
+        return False
 
     def turns(
         self, i: int, pose: Pose, ccw: float, cw: float, state: State | None = None

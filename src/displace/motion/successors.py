@@ -66,7 +66,6 @@ class MoveGenerator:
         self.calls = 0
         self._in_the_way: tuple[State, frozenset[int]] | None = None
         self._turners = [i for i in self.movers if self._may_turn(i)]
-        self._turner_set = frozenset(self._turners)
         self.lattice: tuple[float, float] | None = None
         if SlideStop.LATTICE in self.model.slide_stops:
             self.lattice = self._lattice()
@@ -131,6 +130,9 @@ class MoveGenerator:
             turners = [i for i in turners if i in helping]
         if not movers:
             return []
+        # a piece that cannot turn here whatever its free angle is not asked about them
+        turners = [i for i in turners if self.stops.may_turn(i, state)]
+        turning = set(turners)
         pieces = self.riddle.pieces
         scene = self.world.scene(state)
         centres = np.array([(state[i].x, state[i].y) for i in movers])
@@ -151,7 +153,7 @@ class MoveGenerator:
                 for s in self.stops.slides(state, i, axis, sign, free, extent):
                     move = Translate(piece.id, s * dx + 0.0, s * dy + 0.0)
                     out.append((move, _replace(state, i, _snap(move.apply(pose), self, i))))
-            if i in self._turner_set:
+            if i in turning:
                 ccw = math.degrees(motions.ccw[row])
                 cw = math.degrees(motions.cw[row])
                 for a in self.stops.turns(i, pose, ccw, cw, state):

@@ -14,7 +14,7 @@ Examples
 (True, 3, (12.5, 7.0, 0.0))
 """
 
-from .checker import assert_valid, verify_moves, verify_solution
+from .checker import Verifier, assert_valid, verify_moves, verify_solution
 from .report import Report
 
-__all__ = ["Report", "assert_valid", "verify_moves", "verify_solution"]
+__all__ = ["Report", "Verifier", "assert_valid", "verify_moves", "verify_solution"]

@@ -32,7 +32,7 @@ from .obstacles import Obstacles
 from .report import Report
 from .sweep import Parts, convex_parts, parts_at, slide_hulls, turn_hulls
 
-__all__ = ["assert_valid", "verify_moves", "verify_solution"]
+__all__ = ["Verifier", "assert_valid", "verify_moves", "verify_solution"]
 
 ANGLE_TOLERANCE = 1e-6  # degrees, as in Riddle.is_solved
 
@@ -61,16 +61,77 @@ def _forbidden(piece: Piece, move: Translate | Rotate) -> str | None:
     return None if ok else f"{piece.id} may not {what} {allowed}"
 
 
+class Verifier:
+    """One riddle's verifier: its obstacles and its pieces' convex parts, prepared once.
+
+    :func:`verify_moves` and :func:`verify_solution` build one per call; code that
+    checks many move lists of one riddle (the clean-up tries every shortcut, the
+    front door verifies before and after it) keeps one, and pays for the set-up
+    (shapely polygons, the parts' triangulation, the start state's check) once.
+
+    Examples
+    --------
+    >>> from displace.riddle.io import load
+    >>> check = Verifier(load("thesis/translation"))
+    >>> bool(check.moves(["O -y 2", "M +y 2", "M +x 10"])), bool(check.moves(["M +x 10"]))
+    (True, False)
+    """
+
+    def __init__(self, riddle: Riddle) -> None:
+        self.riddle = riddle
+        self.obstacles = Obstacles.of(riddle)
+        self.parts: list[Parts] = [convex_parts(p.polygon) for p in riddle.pieces]
+        self.perimeter = [shapely.Polygon(p.polygon).length for p in riddle.pieces]
+        #: the start state's polygons and problems, once asked for
+        self._start: tuple[list[shapely.Polygon], list[str]] | None = None
+
+    def moves(
+        self,
+        moves: Sequence[Move | str],
+        *,
+        start: Sequence[Pose] | None = None,
+        require_solved: bool = True,
+    ) -> Report:
+        """:func:`verify_moves` of this riddle."""
+        return _run(self, moves, start, (), require_solved)
+
+    def solution(self, solution: Solution) -> Report:
+        """:func:`verify_solution` of this riddle."""
+        riddle = self.riddle
+        if solution.status != "solved":
+            problem = f"solution status is {solution.status!r}, not 'solved'"
+            return Report(False, (problem,), riddle.start_state(), None, 0)
+        if solution.poses and len(solution.poses) != len(solution.moves):
+            problem = f"solution lists {len(solution.poses)} poses for {len(solution.moves)} moves"
+            return Report(False, (problem,), riddle.start_state(), None, 0)
+        return _run(self, solution.moves, None, solution.poses, True)
+
+    def replay(self, state: tuple[Pose, ...], at_start: bool) -> tuple[_Replay, list[str]]:
+        """A replay from ``state`` and the state's problems (remembered for the riddle's start)."""
+        if not at_start:
+            replay = _Replay(self, state, None)
+            return replay, replay.start_problems()
+        if self._start is None:
+            replay = _Replay(self, state, None)
+            self._start = (list(replay.shapes), replay.start_problems())
+            return replay, self._start[1]
+        return _Replay(self, state, list(self._start[0])), self._start[1]
+
+
 class _Replay:
     """Mutable replay state: the poses and the shapely polygons of every piece."""
 
-    def __init__(self, riddle: Riddle, state: tuple[Pose, ...]) -> None:
-        self.riddle = riddle
-        self.obstacles = Obstacles.of(riddle)
+    def __init__(
+        self, setup: Verifier, state: tuple[Pose, ...], shapes: list[shapely.Polygon] | None
+    ) -> None:
+        self.riddle = setup.riddle
+        self.obstacles = setup.obstacles
         self.state = state
-        self.parts: list[Parts] = [convex_parts(p.polygon) for p in riddle.pieces]
-        self.perimeter = [shapely.Polygon(p.polygon).length for p in riddle.pieces]
-        self.shapes = [self._shape(i, pose) for i, pose in enumerate(state)]
+        self.parts = setup.parts
+        self.perimeter = setup.perimeter
+        self.shapes = shapes if shapes is not None else [
+            self._shape(i, pose) for i, pose in enumerate(state)
+        ]
 
     def _shape(self, i: int, pose: Pose) -> shapely.Polygon:
         return shapely.Polygon(self.riddle.pieces[i].polygon_at(pose))
@@ -186,18 +247,19 @@ def _target_problems(riddle: Riddle, state: tuple[Pose, ...]) -> list[str]:
 
 
 def _run(
-    riddle: Riddle,
+    setup: Verifier,
     moves: Sequence[Move | str],
     start: Sequence[Pose] | None,
     claimed: Sequence[Pose],
     require_solved: bool,
 ) -> Report:
+    riddle = setup.riddle
     state = tuple(start) if start is not None else riddle.start_state()
     if len(state) != len(riddle.pieces):
         problem = f"start: {len(state)} poses given for {len(riddle.pieces)} pieces"
         return Report(False, (problem,), state, 0, 0)
-    replay = _Replay(riddle, state)
-    if problems := replay.start_problems():
+    replay, problems = setup.replay(state, at_start=start is None)
+    if problems:
         return Report(False, tuple(problems), state, 0, 0)
     for k, raw in enumerate(moves, 1):
         try:
@@ -244,7 +306,7 @@ def verify_moves(
     >>> bool(verify_moves(r, ["M -y 1"], require_solved=False))
     True
     """
-    return _run(riddle, moves, start, (), require_solved)
+    return Verifier(riddle).moves(moves, start=start, require_solved=require_solved)
 
 
 def verify_solution(riddle: Riddle, solution: Solution) -> Report:
@@ -262,13 +324,7 @@ def verify_solution(riddle: Riddle, solution: Solution) -> Report:
     >>> verify_solution(r, sol).valid
     True
     """
-    if solution.status != "solved":
-        problem = f"solution status is {solution.status!r}, not 'solved'"
-        return Report(False, (problem,), riddle.start_state(), None, 0)
-    if solution.poses and len(solution.poses) != len(solution.moves):
-        problem = f"solution lists {len(solution.poses)} poses for {len(solution.moves)} moves"
-        return Report(False, (problem,), riddle.start_state(), None, 0)
-    return _run(riddle, solution.moves, None, solution.poses, True)
+    return Verifier(riddle).solution(solution)
 
 
 def assert_valid(
