@@ -32,7 +32,7 @@ def batch(
         str | None,
         typer.Option(
             help="A Dask scheduler (tcp://host:8786), or 'local' for a LocalCluster of "
-            "--jobs workers (pip install 'displace[dask]')."
+            "--jobs workers (pip install 'displace\\[dask]')."
         ),
     ] = None,
     planner: Annotated[str, typer.Option(help="auto (default), plist, flist or fcell.")] = "auto",
