@@ -32,7 +32,10 @@ LAYERS = {
     "render": 7,
     "generate": 7,
     "cleanup": 7,
+    "rating": 7.5,  # how hard a riddle is (lattice, auto, cleanup)
+    "hints": 7.5,  # the next move (lattice, auto, verifier)
     "bench": 8,
+    "catalogue": 8,  # riddles in SQLite, rated (rating) and solved
     "__init__": 8,  # the front door: load, solve, verify, ... (lazily)
     "batch": 8.5,  # many riddles on a process pool or Dask: every answer from the front door
     "cli": 9,
@@ -49,6 +52,7 @@ FORBIDDEN = {
 #: imports between two packages of one layer, each with its reason
 SAME_FLOOR: dict[tuple[str, str], str] = {
     ("cli", "web"): "`displace serve` starts the web server (web/serve.py), imported in the command",
+    ("generate", "cleanup"): "a generated polygon riddle is kept by the length of its cleaned-up answer",
 }
 
 #: numpy calls that compute geometry (edges, angles, lengths, cross products)

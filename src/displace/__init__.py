@@ -139,8 +139,9 @@ def solve(
         verdict is ``gave_up``.
     cleanup : shorten a found solution (skipped for optimal ones, which it could
         only keep as they are).
-    metric : ``moves`` (default); ``steps`` or ``path`` with the ``auto`` planner on a
-        lattice board searched by ``bfs`` or ``dijkstra`` (:mod:`displace.lattice`).
+    metric : ``moves`` (default: straight slides and turns), ``path`` (a piece's
+        consecutive slides are one move) or ``steps`` (unit lattice steps); the
+        last two need a sliding-block riddle searched by ``bfs`` or ``dijkstra``.
 
     Raises
     ------

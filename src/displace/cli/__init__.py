@@ -16,6 +16,7 @@ from .app import app, main
 # each module registers its commands, in the order `displace --help` lists them
 # isort: off
 from . import riddles, convert, show, solve, render, verify, bench, serve, batch  # noqa: F401
+from . import generate, rate, catalogue  # noqa: F401
 # isort: on
 
 __all__ = ["app", "main"]

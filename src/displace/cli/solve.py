@@ -36,6 +36,13 @@ def solve(
             help="zero, thesis, straight-line, gauss or blockers; default: the planner's."
         ),
     ] = None,
+    metric: Annotated[
+        str,
+        typer.Option(
+            help="moves (straight slides, default), path (a piece's walk is one move) or "
+            "steps (unit lattice steps); path and steps on sliding-block riddles, by bfs."
+        ),
+    ] = "moves",
     time_limit: Annotated[float, typer.Option(help="Seconds before giving up.", min=0)] = 60.0,
     max_nodes: Annotated[
         int | None, typer.Option(help="Expanded nodes before giving up.", min=1)
@@ -87,6 +94,10 @@ def solve(
             "--portfolio picks the planners and searches: drop --planner/--search/--heuristic"
         )
     check_solver_names(planner, search, heuristic)
+    if metric not in ("moves", "path", "steps"):
+        raise fail(f"unknown metric {metric!r}; choose from moves, path, steps")
+    if metric != "moves" and search is None:
+        search = "bfs"  # the other metrics are counted by the lattice engine's searches
     if animate is not None and animate.suffix.lower() not in ANIMATION_CHOICES:
         raise fail(f"{animate}: an animation is a {', '.join(ANIMATION_CHOICES)} file")
     if picture is not None and picture.suffix.lower() not in PICTURE_SUFFIXES:
@@ -96,9 +107,8 @@ def solve(
     if portfolio:
         sol = _race(r, time_limit or None, max_nodes, best, err)
     else:
-        sol = _solve_one(
-            r, planner, search, heuristic, time_limit, max_nodes, memory_limit, cleanup, err
-        )
+        budget = (time_limit, max_nodes, memory_limit)
+        sol = _solve_one(r, planner, search, heuristic, metric, budget, cleanup, err)
     if output is not None:
         output.write_text(sol.dumps(), encoding="utf-8")
     if as_json:
@@ -121,17 +131,21 @@ def _solve_one(
     planner: str,
     search: str | None,
     heuristic: str | None,
-    time_limit: float,
-    max_nodes: int | None,
-    memory_limit: float | None,
+    metric: str,
+    limits: tuple[float, int | None, float | None],
     cleanup: bool,
     err: Any,
 ) -> Any:
-    """One planner and search in this process, with a spinner on a terminal."""
+    """One planner and search in this process, with a spinner on a terminal.
+
+    ``limits`` are the seconds (0: none), expanded nodes and MB of memory growth.
+    """
     from .. import solve as run
+    from ..exceptions import UnsupportedRiddleError
     from ..search import Budget
 
-    budget = Budget(seconds=time_limit or None, nodes=max_nodes, memory_mb=memory_limit)
+    seconds, nodes, memory = limits
+    budget = Budget(seconds=seconds or None, nodes=nodes, memory_mb=memory)
     progress, status = _progress(err)
     try:
         sol = run(
@@ -142,7 +156,10 @@ def _solve_one(
             budget=budget,
             progress=progress,
             cleanup=cleanup,
+            metric=metric,
         )
+    except UnsupportedRiddleError as exc:
+        raise fail(str(exc)) from None
     finally:
         if status is not None:
             status.stop()
@@ -191,7 +208,9 @@ def print_solution(riddle: Any, sol: Any) -> None:
     out = console()
     st = sol.stats
     if sol.status == "solved":
-        out.print(f"[green]solved[/green] {riddle.name} in {len(sol.moves)} moves", end="")
+        count = len(sol.moves) if sol.metric == "moves" or st.cost is None else round(st.cost)
+        unit = "steps" if sol.metric == "steps" else "moves"
+        out.print(f"[green]solved[/green] {riddle.name} in {count} {unit}", end="")
         out.print(
             f" ([bold]optimal[/bold] in {sol.metric})" if sol.optimal else " (not proven optimal)"
         )

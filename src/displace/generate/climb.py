@@ -1,0 +1,159 @@
+"""Hill climbing towards hard sliding-block boards, each candidate rated exactly by its whole cluster.
+
+A candidate board is rated by :func:`hardest_state`: the lattice engine explores
+its whole cluster (every position reachable from it) with each position's
+distance to the nearest solved one, and the hardest position is the one farthest
+from every solved position — what Fogleman's Rush Hour database lists for each
+cluster.  Its distance is the proven optimum of the riddle that starts there.
+
+:func:`climb` starts from a random board and keeps changing it a little (one
+piece taken away, added or moved, by the family's ``mutate``), always from the
+hardest position of the current cluster, and keeps a change that does not make
+the cluster easier.  Hard boards are rare among random ones (most random Rush
+Hour boards take fewer than ten moves) but they lie close to one another, so a
+climb reaches 30 or 40 moves in a few dozen explorations where random sampling
+would need thousands.
+
+Examples
+--------
+>>> from displace.lattice import compile_board, rush_hour_riddle
+>>> h = hardest_state(compile_board(rush_hour_riddle("GBBoLoGHIoLMGHIAAMCCCKoMooJKDDEEJFFo")))
+>>> h.moves, h.states
+(51, 4780)
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Generic, TypeVar
+
+from ..lattice.board import Board
+from ..lattice.search import explore
+from ..search.budget import Budget
+
+__all__ = ["Hardest", "climb", "hardest_state", "label"]
+
+T = TypeVar("T")
+
+
+@dataclass(frozen=True)
+class Hardest:
+    """The hardest position of a cluster (within ``max_moves``) and what the exploration found."""
+
+    board: Board
+    key: int  # the packed position
+    moves: int  # its proven optimal number of moves
+    states: int  # positions in its cluster
+    label: str  # the position's picture, letters in reading order: one name for the whole cluster
+
+
+def hardest_state(
+    board: Board, *, max_moves: int | None = None, max_states: int | None = None
+) -> Hardest | None:
+    """The position of ``board``'s cluster farthest from every solved one (at most ``max_moves``).
+
+    ``None`` when the cluster holds no solved position, when no position is
+    within ``max_moves`` and more than zero away, or when the cluster has more
+    than ``max_states`` positions (exploring it would cost more than it is worth
+    to a generator).  Among positions equally far the first in breadth-first
+    order from the board's start is taken (reproducible).
+    """
+    budget = None if max_states is None else Budget(nodes=2 * max_states)
+    cluster = explore(board, budget=budget)
+    if not cluster.complete or not cluster.distance:
+        return None
+    if max_states is not None and len(cluster.states) > max_states:
+        return None
+    dist = cluster.distance
+    best = max((d for d in dist.values() if max_moves is None or d <= max_moves), default=0)
+    if best == 0:
+        return None
+    name, key = min((label(board, s), s) for s in cluster.states if dist[s] == best)
+    return Hardest(board, key, best, len(cluster.states), name)
+
+
+def label(board: Board, key: int) -> str:
+    """The picture of position ``key`` with the pieces lettered anew in reading order.
+
+    Equal for two positions exactly when the same cells hold the same kinds of
+    piece, whatever the pieces are called.
+
+    >>> from displace.lattice import compile_board, rush_hour_riddle
+    >>> b = compile_board(rush_hour_riddle("ooBoooooBoooAABooooooooooooooooooooo"))
+    >>> print(label(b, b.start))
+    ..a...
+    ..a...
+    bba...
+    ......
+    ......
+    ......
+    """
+    picture = board.picture(key)
+    names: dict[str, str] = {}
+    out = []
+    for ch in picture:
+        if ch.isalnum():
+            ch = names.setdefault(ch, chr(ord("a") + len(names)))
+        out.append(ch)
+    return "".join(out)
+
+
+@dataclass(frozen=True)
+class _Step(Generic[T]):
+    candidate: T
+    hardest: Hardest
+
+
+def climb(
+    rng: random.Random,
+    *,
+    fresh: Callable[[random.Random], T],
+    mutate: Callable[[random.Random, T], T | None],
+    board_of: Callable[[T], Board | None],
+    candidate_at: Callable[[Hardest], T],
+    min_moves: int,
+    max_moves: int | None = None,
+    max_states: int | None = None,
+    steps: int = 60,
+    restarts: int = 200,
+    avoid: Callable[[str], bool] = lambda _: False,
+    near: T | None = None,
+) -> Hardest | None:
+    """A position of at least ``min_moves`` (and at most ``max_moves``) proven optimal moves.
+
+    Each restart draws a ``fresh`` candidate and takes up to ``steps`` mutations
+    from the hardest position of the current cluster, keeping those that do not
+    make it easier; it ends as soon as the hardest position is hard enough and
+    its cluster is not one ``avoid`` rejects (given the cluster's
+    :func:`label`: a generator avoids handing out one cluster twice).  ``None`` after
+    ``restarts`` restarts without success.
+
+    ``near`` is a candidate to start the first climb from (a mutation of it),
+    instead of a fresh one: a generator that has just found a hard board starts
+    the next climb beside it, where hard boards are common.
+    """
+    for restart in range(restarts):
+        current: _Step[T] | None = None
+        for _ in range(steps + 1):
+            if current is not None:
+                cand = mutate(rng, current.candidate)
+            elif near is not None and restart == 0:
+                cand = mutate(rng, near)
+            else:
+                cand = fresh(rng)
+            if cand is None:
+                continue
+            board = board_of(cand)
+            if board is None:
+                continue
+            found = hardest_state(board, max_moves=max_moves, max_states=max_states)
+            if found is None:
+                continue
+            if current is not None and found.moves < current.hardest.moves:
+                continue
+            current = _Step(candidate_at(found), found)
+            if found.moves >= min_moves and not avoid(found.label):
+                return found
+    return None
