@@ -36,9 +36,11 @@ LAYERS = {
     "hints": 7.5,  # the next move (lattice, auto, verifier)
     "bench": 8,
     "catalogue": 8,  # riddles in SQLite, rated (rating) and solved
+    "solving": 8,  # the verifier in the loop: what the front door's solve runs
     "__init__": 8,  # the front door: load, solve, verify, ... (lazily)
     "batch": 8.5,  # many riddles on a process pool or Dask: every answer from the front door
     "cli": 9,
+    "fuzz": 9,  # displace's own fuzzer: cases end to end, through the front door
     "web": 9,
     "__main__": 10,
 }
@@ -53,6 +55,8 @@ FORBIDDEN = {
 SAME_FLOOR: dict[tuple[str, str], str] = {
     ("cli", "web"): "`displace serve` starts the web server (web/serve.py), imported in the command",
     ("generate", "cleanup"): "a generated polygon riddle is kept by the length of its cleaned-up answer",
+    ("__init__", "solving"): "the front door's solve is solving.verified_solve, which needs "
+    "cleanup (layer 7) below it",
 }
 
 #: numpy calls that compute geometry (edges, angles, lengths, cross products)
@@ -60,6 +64,7 @@ GEOMETRY_CALLS = {"cross", "hypot", "arctan2", "roll", "cos", "sin", "linalg"}
 #: where geometry may be computed outside the kernel, and why
 GEOMETRY_ELSEWHERE = {
     "verifier": "the independent replay builds its own sweeps with shapely",
+    "fuzz": "the fuzzer's oracle replays answers on shapely, independent of kernel and verifier",
 }
 #: names of geometry helpers besides those geometry/ defines
 GEOMETRY_NAMES = {"shoelace", "bbox", "cross", "dot", "sat_overlap", "union_box", "swept"}

@@ -15,7 +15,8 @@ Pictures     riddle_drawing, solution_drawing, write_picture(drawing, path),
              write_animation(path, riddle, solution)   (PNG, GIF, PDF: the ``render`` extra)
 Errors       DisplaceError, RiddleFormatError, InvalidMoveError, IllegalMoveError,
              UnknownNameError, UnknownPieceError, UnsupportedRiddleError, GeneratorError,
-             VerificationError, RendererNotAvailable, FFmpegError, FFmpegNotFound
+             VerificationError, VerificationTimeout, RendererNotAvailable, FFmpegError,
+             FFmpegNotFound
 
 Everything else lives in the layers below (``docs/architecture.md``): geometry →
 riddle → motion → search → planners → verifier → render, generate, cleanup → bench → cli.
@@ -33,9 +34,7 @@ True
 from __future__ import annotations
 
 import importlib
-import time
 from collections.abc import Callable, Sequence
-from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -122,12 +121,16 @@ def solve(
     cleanup: bool = True,
     metric: str = "moves",
 ) -> Solution:
-    """Solve ``riddle`` with ``planner``; a found solution is cleaned up and verified.
+    """Solve ``riddle`` with ``planner``; a found solution is verified and cleaned up.
 
-    The planner runs, a found solution is shortened (:mod:`displace.cleanup`) and the
-    independent verifier (:mod:`displace.verifier`) replays every move of the
-    final answer.  A solution that fails verification is a bug and raises
-    :class:`~displace.exceptions.VerificationError`; it is never returned as solved.
+    The planner searches, the independent verifier (:mod:`displace.verifier`)
+    replays every move of the answer, and a found answer is shortened
+    (:mod:`displace.cleanup`), all within the one time limit of ``budget``
+    (:mod:`displace.solving`).  An answer the verifier rejects is a bug in
+    displace: it is never returned as solved, and never raised at the caller
+    either.  It is written to a bug report (``stats.bug_reports``), the search
+    goes on without the rejected move, and only when no verified answer is found
+    is the verdict ``gave_up`` with reason ``internal-error``.
 
     Parameters
     ----------
@@ -136,12 +139,20 @@ def solve(
     search : any name of :data:`ALGORITHMS`; default: the planner's.
     heuristic : any name of :data:`HEURISTICS`; default: the planner's.
     budget : limits on seconds, expanded nodes and memory; when one runs out the
-        verdict is ``gave_up``.
+        verdict is ``gave_up``.  The seconds cover the search, the verification
+        and the clean-up; Ctrl-C stops at once with the statistics so far.
     cleanup : shorten a found solution (skipped for optimal ones, which it could
         only keep as they are).
     metric : ``moves`` (default: straight slides and turns), ``path`` (a piece's
         consecutive slides are one move) or ``steps`` (unit lattice steps); the
         last two need a sliding-block riddle searched by ``bfs`` or ``dijkstra``.
+
+    Returns
+    -------
+    Solution
+        ``solved`` (verified), ``unsolvable`` or ``gave_up``; ``stats.reason`` says
+        why a search stopped (``seconds``, ``nodes``, ``memory``, ``interrupted``,
+        ``internal-error``), ``stats.note`` says more where there is more to say.
 
     Raises
     ------
@@ -149,8 +160,6 @@ def solve(
         If ``riddle`` names a file that is not a valid riddle.
     UnknownNameError
         For an unknown planner, search or heuristic.
-    VerificationError
-        If the planner's solution does not pass the verifier — a bug in displace.
 
     Examples
     --------
@@ -158,66 +167,19 @@ def solve(
     >>> s.status, s.stats.planner, s.stats.found_moves >= len(s.moves)
     (<Verdict.SOLVED: 'solved'>, 'flist', True)
     """
-    from .exceptions import UnsupportedRiddleError, VerificationError
-    from .motion.solution import Solution, Verdict
-    from .planners.registry import get_planner
-    from .verifier import Verifier
+    from .solving import verified_solve
 
-    t0 = time.perf_counter()
-    riddle = _riddle(riddle)
-    cls = get_planner(planner)
-    extra: dict[str, Any] = {}
-    if metric != "moves":
-        if cls.name != "auto":
-            raise UnsupportedRiddleError(
-                f"metric {metric!r}: only the auto planner counts steps or path length"
-            )
-        extra["metric"] = metric
-    sol = cls(riddle).solve(
+    return verified_solve(
+        _riddle(riddle),
+        planner=planner,
         search=search,
         heuristic=heuristic,
         budget=budget,
         progress=progress,
         cancel=cancel,
-        **extra,
+        cleanup=cleanup,
+        metric=metric,
     )
-    assert sol.stats is not None
-    if sol.status is not Verdict.SOLVED:
-        total = round(time.perf_counter() - t0, 6)
-        return replace(sol, stats=replace(sol.stats, total_seconds=total))
-    check = Verifier(riddle)  # one set-up for the answer, the clean-up's candidates and the result
-    report = check.solution(sol)
-    if not report:
-        raise VerificationError(
-            f"BUG: planner {planner!r} produced an invalid solution of {riddle.name!r}:\n  "
-            + "\n  ".join(report.problems)
-        )
-    found = len(sol.moves)
-    if cleanup and not sol.optimal:
-        from .cleanup import clean_moves
-
-        moves = clean_moves(riddle, sol.moves, verifier=check)
-        if len(moves) < found:
-            sol = Solution.from_moves(
-                riddle,
-                moves,
-                status=Verdict.SOLVED,
-                optimal=False,
-                metric=sol.metric,
-                stats=sol.stats,
-                model=sol.model,
-            )
-            report = check.solution(sol)
-            if not report:  # pragma: no cover - clean_moves only keeps verified sequences
-                raise VerificationError("BUG: clean-up produced an invalid solution")
-    assert sol.stats is not None
-    stats = replace(
-        sol.stats,
-        found_moves=found,
-        verified=True,
-        total_seconds=round(time.perf_counter() - t0, 6),
-    )
-    return replace(sol, stats=stats)
 
 
 def verify(

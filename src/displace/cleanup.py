@@ -22,6 +22,7 @@ import math
 import time
 from collections.abc import Sequence
 
+from .exceptions import VerificationTimeout
 from .motion.moves import Move, Rotate, Translate
 from .riddle.riddle import Riddle
 from .verifier import Verifier
@@ -79,15 +80,19 @@ def clean_moves(
     seconds: float = 2.0,
     max_moves: int = 200,
     verifier: Verifier | None = None,
+    deadline: float | None = None,
 ) -> list[Move]:
     """A shorter valid solution, each change re-verified; ``moves`` itself if nothing helps.
 
-    ``seconds`` bounds the shortcut search (verification is the cost); solutions
-    longer than ``max_moves`` are only merged.  ``verifier`` is the riddle's, if
-    the caller has one already (its set-up is shared by every candidate).  A
-    candidate whose moves do not even end on the targets (poses alone, no
-    sweeps) is not replayed: the verifier would reject it for that.
+    ``seconds`` bounds the shortcut search (verification is the cost), and so does
+    ``deadline`` (a :func:`time.perf_counter` value), which also stops a
+    verification running past it; solutions longer than ``max_moves`` are only
+    merged.  ``verifier`` is the riddle's, if the caller has one already (its
+    set-up is shared by every candidate).  A candidate whose moves do not even
+    end on the targets (poses alone, no sweeps) is not replayed: the verifier
+    would reject it for that.
     """
+    deadline = min(time.perf_counter() + seconds, math.inf if deadline is None else deadline)
     check = verifier if verifier is not None else Verifier(riddle)
     start = riddle.start_state()
     index = {p.id: i for i, p in enumerate(riddle.pieces)}
@@ -102,7 +107,12 @@ def clean_moves(
         return riddle.is_solved(tuple(state))
 
     def valid(candidate: Sequence[Move]) -> bool:
-        return ends_solved(candidate) and bool(check.moves(candidate))
+        if not ends_solved(candidate):
+            return False
+        try:
+            return bool(check.moves(candidate, deadline=deadline))
+        except VerificationTimeout:
+            return False
 
     best = list(moves)
     merged = merge_moves(best)
@@ -110,7 +120,6 @@ def clean_moves(
         best = merged
     if len(best) > max_moves:
         return best
-    deadline = time.perf_counter() + seconds
     improved = True
     while improved and time.perf_counter() < deadline:
         improved = False

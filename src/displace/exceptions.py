@@ -19,6 +19,7 @@ functions do.
     ├── UnsupportedRiddleError (ValueError)  a move model or planner cannot handle this riddle
     ├── GeneratorError         (RuntimeError) a riddle generator could not build what was asked
     ├── VerificationError                    a solution failed independent verification
+    ├── VerificationTimeout    (TimeoutError) a replay ran past its deadline (a solve's time limit)
     ├── RendererNotAvailable   (ImportError) Pillow or matplotlib is not installed
     ├── ReaderNotAvailable     (ImportError) svgelements (reading SVG) is not installed
     └── FFmpegError            (RuntimeError) ffmpeg failed
@@ -50,6 +51,7 @@ __all__ = [
     "UnknownPieceError",
     "UnsupportedRiddleError",
     "VerificationError",
+    "VerificationTimeout",
 ]
 
 
@@ -102,6 +104,10 @@ class GeneratorError(DisplaceError, RuntimeError):
 
 class VerificationError(DisplaceError):
     """A solution failed independent verification: always a bug when a planner produced it."""
+
+
+class VerificationTimeout(DisplaceError, TimeoutError):
+    """A replay ran past the deadline it was given (the time limit of a solve): nothing was proven."""
 
 
 class RendererNotAvailable(DisplaceError, ImportError):

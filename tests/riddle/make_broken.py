@@ -212,7 +212,72 @@ CASES = [
         ),
     ),
     case("empty_pieces", "pieces", "at least 1", lambda d: setp(d, ["pieces"], [])),
+    # degenerate geometry (displace.model.degenerate): eps = 1e-6 x 18.03 = 1.8e-5, w = 7.2e-5
+    case(
+        "wall_sliver",
+        "walls[0].polygon",
+        "wall 'R1' is only 1e-06 wide at its narrowest",
+        lambda d: setp(d, ["walls", 0, "polygon"], [[5, 3], [5.000001, 3], [5.000001, 10], [5, 10]]),
+    ),
+    case(
+        "piece_too_small",
+        "pieces[1].polygon",
+        "piece 'O1' is only 1e-07 wide",
+        lambda d: setp(d, ["pieces", 1, "polygon"], [[7, 7], [7.0000001, 7], [7.0000001, 7.0000001], [7, 7.0000001]]),
+    ),
+    case(
+        "border_sliver",
+        "border",
+        "the border is only 5e-06 wide",
+        lambda d: setp(d, ["border"], [[0, 0], [15, 0], [15, 0.000005], [0, 0.000005]]),
+    ),
+    case(
+        "edge_too_short",
+        "pieces[1].polygon",
+        "edge 1 of piece 'O1', (8, 7)–(8, 7.00001), is only 1e-05 long",
+        lambda d: setp(d, ["pieces", 1, "polygon"], [[7, 7], [8, 7], [8, 7.00001], [8, 8], [7, 8]]),
+    ),
+    case(
+        "tolerance_too_small",
+        "tolerance",
+        "1e-308 is below 1e-12",
+        lambda d: setp(d, ["tolerance"], 1e-308),
+    ),
+    case(
+        "tolerance_below_float_resolution",
+        "tolerance",
+        "finer than float64 can resolve at coordinates as large as 1e+09",
+        lambda d: (setp(d, ["tolerance"], 1e-12), _offset(d, 1e9)),
+    ),
+    case(
+        "rotation_step_not_dividing_360",
+        "rotation_step",
+        "7.3° does not divide 360°",
+        lambda d: setp(d, ["rotation_step"], 7.3),
+    ),
+    case(
+        "rotation_step_too_small",
+        "rotation_step",
+        "moves piece M by at most",
+        lambda d: setp(d, ["rotation_step"], 0.0001),
+    ),
 ]
+
+
+def _offset(doc, by):
+    """Move every coordinate of the document by ``by`` along x (the riddle far from the origin)."""
+    def shift(points):
+        return [[x + by, y] for x, y in points]
+
+    doc["border"] = shift(doc["border"])
+    for w in doc["walls"]:
+        w["polygon"] = shift(w["polygon"])
+    for p in doc["pieces"]:
+        p["polygon"] = shift(p["polygon"])
+        if "anchor" in p:
+            p["anchor"] = [p["anchor"][0] + by, p["anchor"][1]]
+    for t in doc["targets"]:
+        t["anchor"] = [t["anchor"][0] + by, t["anchor"][1]]
 
 
 def main() -> None:

@@ -22,6 +22,7 @@ __all__ = [
     "console",
     "draw_solution",
     "fail",
+    "lit",
     "load_or_exit",
     "load_solution_or_exit",
     "main",
@@ -56,9 +57,23 @@ def console(stderr: bool = False) -> Any:
     return Console(stderr=stderr, highlight=False, soft_wrap=True)
 
 
+def lit(value: object) -> str:
+    """``value`` as text that rich prints literally: ``'displace[render]'`` keeps its ``[render]``.
+
+    Everything put into a styled message goes through here (file names, ids,
+    problems, install hints): rich would take ``[word]`` for markup and drop it.
+
+    >>> lit("pip install 'displace[render]'").endswith("displace\\\\[render]'")
+    True
+    """
+    from rich.markup import escape
+
+    return escape(str(value))
+
+
 def fail(message: str) -> typer.Exit:
-    """Print ``message`` in red on stderr; the exit (code 2) to raise."""
-    console(stderr=True).print(f"[red]{message}[/red]")
+    """Print ``message`` (plain text, printed literally) in red on stderr; the exit (code 2) to raise."""
+    console(stderr=True).print(f"[red]{lit(message)}[/red]")
     return typer.Exit(2)
 
 
@@ -96,7 +111,7 @@ def load_or_exit(source: str, *, show_warnings: bool = True) -> Riddle:
     for p in problems:
         if p.severity == "error" or show_warnings:
             style = "red" if p.severity == "error" else "yellow"
-            err.print(f"[{style}]{source}: {p}[/{style}]", markup=True, highlight=False)
+            err.print(f"[{style}]{lit(source)}: {lit(p)}[/{style}]", markup=True, highlight=False)
     if riddle is None:
         raise typer.Exit(2)
     return riddle
@@ -113,12 +128,12 @@ def load_solution_or_exit(path: Path) -> Solution:
     try:
         return Solution.from_document(json.loads(path.read_text(encoding="utf-8")))
     except FileNotFoundError:
-        err.print(f"[red]{path}: no such file[/red]")
+        err.print(f"[red]{lit(path)}: no such file[/red]")
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        err.print(f"[red]{path}: not JSON ({exc})[/red]")
+        err.print(f"[red]{lit(path)}: not JSON ({lit(exc)})[/red]")
     except RiddleFormatError as exc:
         for p in exc.problems:
-            err.print(f"[red]{path}: {p}[/red]")
+            err.print(f"[red]{lit(path)}: {lit(p)}[/red]")
     raise typer.Exit(2)
 
 
@@ -144,9 +159,9 @@ def draw_solution(
         return
     held = write_or_exit(lambda: write_solution(path, riddle, solution, **options))
     if path.suffix.lower() in ANIMATION_SUFFIXES or options.get("animated"):
-        say.print(f"wrote {path} ({held})")
+        say.print(f"wrote {path} ({held})", markup=False)
     else:
-        say.print(f"wrote {path}")
+        say.print(f"wrote {path}", markup=False)
 
 
 def split(values: list[str] | None) -> list[str] | None:

@@ -6,7 +6,7 @@ from typing import Annotated
 
 import typer
 
-from .app import app, console
+from .app import app, console, lit
 
 
 @app.command("list")
@@ -41,15 +41,15 @@ def validate(
         riddle, problems = read_problems(source)
         for p in problems:
             style = "red" if p.severity == "error" else "yellow"
-            err.print(f"[{style}]{source}: {p}[/{style}]")
+            err.print(f"[{style}]{lit(source)}: {lit(p)}[/{style}]")
         if riddle is None:
             bad += 1
-            out.print(f"{source}: [red]invalid[/red]")
+            out.print(f"{lit(source)}: [red]invalid[/red]")
         else:
             warn = sum(p.severity == "warning" for p in problems)
             tail = f" ({warn} warning{'s' if warn != 1 else ''})" if warn else ""
             out.print(
-                f"{source}: [green]valid[/green] — {riddle.name}, {len(riddle.pieces)} pieces, "
+                f"{lit(source)}: [green]valid[/green] — {lit(riddle.name)}, {len(riddle.pieces)} pieces, "
                 f"{len(riddle.walls)} walls{tail}"
             )
     if bad:

@@ -106,4 +106,4 @@ def show(
         drawing = riddle_drawing(r, palette=palette)
         said = f"{r.name}: {len(r.pieces)} pieces, {len(r.walls)} walls"
     write_or_exit(lambda: write_picture(drawing, output, width=width))
-    console().print(f"wrote {output} ({said})")
+    console().print(f"wrote {output} ({said})", markup=False)

@@ -16,6 +16,7 @@ from .app import (
     console,
     draw_solution,
     fail,
+    lit,
     load_or_exit,
 )
 
@@ -109,6 +110,7 @@ def solve(
     else:
         budget = (time_limit, max_nodes, memory_limit)
         sol = _solve_one(r, planner, search, heuristic, metric, budget, cleanup, err)
+    print_bug_reports(err, sol)
     if output is not None:
         output.write_text(sol.dumps(), encoding="utf-8")
     if as_json:
@@ -116,7 +118,7 @@ def solve(
     else:
         print_solution(r, sol)
         if output is not None:
-            console().print(f"wrote {output}")
+            console().print(f"wrote {output}", markup=False)
     for path, animated in ((animate, True), (picture, False)):
         if path is None:
             continue
@@ -203,6 +205,22 @@ def _progress(err: Any) -> tuple[Any, Any]:
     return progress, status
 
 
+def print_bug_reports(err: Any, sol: Any) -> None:
+    """Tell the user where the evidence of a bug in displace was written (stderr)."""
+    reports = sol.stats.bug_reports or ()
+    if not reports:
+        return
+    rejected = sol.stats.rejected_moves or ()
+    went_on = f"; the search went on without {', '.join(rejected)}" if rejected else ""
+    err.print(
+        f"displace caught a bug in itself (the verifier rejected an answer, or a planner "
+        f"failed){went_on}. Please send the report{'s' if len(reports) > 1 else ''}:",
+        style="yellow", markup=False, highlight=False,
+    )  # fmt: skip
+    for path in reports:
+        err.print(f"  {path}", markup=False, highlight=False)
+
+
 def print_solution(riddle: Any, sol: Any) -> None:
     """The verdict, the moves with the poses they reach, and one line of statistics."""
     out = console()
@@ -210,13 +228,13 @@ def print_solution(riddle: Any, sol: Any) -> None:
     if sol.status == "solved":
         count = len(sol.moves) if sol.metric == "moves" or st.cost is None else round(st.cost)
         unit = "steps" if sol.metric == "steps" else "moves"
-        out.print(f"[green]solved[/green] {riddle.name} in {count} {unit}", end="")
+        out.print(f"[green]solved[/green] {lit(riddle.name)} in {count} {unit}", end="")
         out.print(
             f" ([bold]optimal[/bold] in {sol.metric})" if sol.optimal else " (not proven optimal)"
         )
         width = len(str(len(sol.moves)))
         for k, (m, pose) in enumerate(zip(sol.moves, sol.poses, strict=True), 1):
-            out.print(f"  {k:>{width}}. {m!s:<24} → {pose}")
+            out.print(f"  {k:>{width}}. {m!s:<24} → {pose}", markup=False)
     elif sol.status == "unsolvable":
         proof = st.proof
         out.print(f"[red]unsolvable[/red] {riddle.name}: no sequence of moves can solve it")
@@ -224,17 +242,20 @@ def print_solution(riddle: Any, sol: Any) -> None:
             out.print(f"  proof ({proof.kind}): {proof.detail}", markup=False)
     elif st.reason == "exhausted":
         out.print(
-            f"[yellow]gave up[/yellow] {riddle.name}: its move model was searched to the end "
+            f"[yellow]gave up[/yellow] {lit(riddle.name)}: its move model was searched to the end "
             "without an answer; this does not prove the riddle impossible"
         )
         out.print(f"  move model: {sol.model}", markup=False)
     else:
-        why = (
-            "interrupted (Ctrl-C)"
-            if st.reason in ("interrupted", "cancelled")
-            else (f"its {st.reason} limit was reached")
-        )
-        out.print(f"[yellow]gave up[/yellow] {riddle.name}: {why}; nothing was proven")
+        if st.reason in ("interrupted", "cancelled"):
+            why = "interrupted (Ctrl-C)"
+        elif st.reason == "internal-error":
+            why = "an internal error (a bug in displace, reported above) left no verified answer"
+        else:
+            why = f"its {st.reason} limit was reached"
+        if st.note:
+            why += f" ({st.note})"
+        out.print(f"[yellow]gave up[/yellow] {lit(riddle.name)}: {lit(why)}; nothing was proven")
     tail = ""
     if st.found_moves is not None and st.found_moves != len(sol.moves):
         tail = f", {st.found_moves} moves before clean-up"
@@ -244,5 +265,6 @@ def print_solution(riddle: Any, sol: Any) -> None:
         + f": {st.expanded} expanded, "
         f"{st.generated} generated, {seconds:.3f} s"
         + (", verified" if st.verified else "")
-        + tail
+        + tail,
+        markup=False,
     )

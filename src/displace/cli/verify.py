@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from .app import RiddleArg, app, console, load_or_exit, load_solution_or_exit
+from .app import RiddleArg, app, console, lit, load_or_exit, load_solution_or_exit
 
 
 @app.command()
@@ -22,8 +22,8 @@ def verify(
     sol = load_solution_or_exit(solution)
     report = verify_solution(r, sol)
     if report:
-        console().print(f"[green]valid[/green]: {len(sol.moves)} moves solve {r.name}")
+        console().print(f"[green]valid[/green]: {len(sol.moves)} moves solve {lit(r.name)}")
         return
     for p in report.problems:
-        console().print(f"[red]invalid[/red]: {p}")
+        console().print(f"[red]invalid[/red]: {lit(p)}")
     raise typer.Exit(1)

@@ -199,8 +199,17 @@ def _component(
     return k if d[k] <= slack else None
 
 
+#: the disc relaxation is not tried when the fixed obstacles have more vertices than this
+#: (GEOS buffers 2,000 vertices in about 2 s: the proof would cost more than the search)
+DISC_RELAXATION_VERTICES = 600
+
+
 def prove_disc_relaxation(riddle: Riddle) -> Proof | None:
-    """The inscribed disc of a targeted piece cannot get from its start to its target."""
+    """The inscribed disc of a targeted piece cannot get from its start to its target.
+
+    ``None`` (no claim) when the fixed obstacles have more than
+    :data:`DISC_RELAXATION_VERTICES` vertices.
+    """
     for t in riddle.targets:
         i = riddle.index(t.piece)
         p = riddle.pieces[i]
@@ -214,6 +223,8 @@ def prove_disc_relaxation(riddle: Riddle) -> Proof | None:
         # so the computed free space holds the true one (separation stays sound)
         inside = shapely.Polygon(riddle.border).buffer(-r, quad_segs=16)
         obstacles = _fixed_obstacles(riddle, i)
+        if int(shapely.get_num_coordinates(obstacles).sum()) > DISC_RELAXATION_VERTICES:
+            continue
         if obstacles:
             grown = shapely.union_all(
                 shapely.buffer(np.array(obstacles, dtype=object), r, quad_segs=16)

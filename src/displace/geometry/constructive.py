@@ -179,17 +179,22 @@ def edge_lines(polygon: ArrayLike) -> tuple[Array, Array]:
     """The infinite lines through a polygon's edges: ``(points, unit_directions)``, each ``(n, 2)``.
 
     Line ``i`` passes through vertex ``i`` towards vertex ``i + 1``. For a CCW polygon
-    its interior lies on the left of every line.
+    its interior lies on the left of every line.  A repeated vertex has no edge to
+    the next one, so it has no line (a zero-length edge has no direction).
 
     Examples
     --------
     >>> points, directions = edge_lines([(0, 0), (2, 0), (2, 2)])
     >>> points.tolist(), directions.round(3).tolist()
     ([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]], [[1.0, 0.0], [0.0, 1.0], [-0.707, -0.707]])
+    >>> len(edge_lines([(0, 0), (2, 0), (2, 0), (2, 2)])[0])
+    3
     """
     p = as_points(polygon)
     d = np.roll(p, -1, axis=0) - p
-    return readonly(p), readonly(d / np.hypot(d[:, 0], d[:, 1])[:, None])
+    length = np.hypot(d[:, 0], d[:, 1])
+    keep = length > 0.0
+    return readonly(p[keep]), readonly(d[keep] / length[keep, None])
 
 
 def side_of_lines(point: ArrayLike, lines: tuple[Array, Array], eps: float = 0.0) -> NDArray:

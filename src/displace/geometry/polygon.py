@@ -219,10 +219,22 @@ def is_convex(points: ArrayLike, eps: float = 0.0) -> bool:
     True
     >>> is_convex([(0, 0), (2, 0), (1, 0.5), (2, 2), (0, 2)])
     False
+
+    A repeated vertex hides no turn: an edge shorter than ``1e-12`` of the extent
+    has no direction worth comparing with its neighbours, so it is skipped (before,
+    the zero-length edge between two copies made a reflex vertex look convex):
+
+    >>> is_convex([(0, 0), (2, 0), (2, 2), (1, 1), (1, 1), (0, 2)])
+    False
     """
     p = as_points(points)
     if signed_area(p) < 0:
         p = p[::-1]
+    step = np.roll(p, -1, axis=0) - p
+    tiny = float(np.ptp(p, axis=0).max()) * _DEGENERATE if len(p) else 0.0
+    p = p[np.hypot(step[:, 0], step[:, 1]) > tiny]
+    if len(p) < 3:
+        return True
     edge = np.roll(p, -1, axis=0) - p
     nxt = np.roll(edge, -1, axis=0)
     cross = edge[:, 0] * nxt[:, 1] - edge[:, 1] * nxt[:, 0]

@@ -27,6 +27,10 @@ __all__ = ["AXIS_DIRECTIONS", "FreeMotions", "Scene"]
 
 Array = NDArray[np.float64]
 
+#: Bytes the pair arrays of one chunk of a query may take: a scene with many or
+#: many-sided parts (a 2000-vertex star is a thousand parts) is queried in chunks.
+_CHUNK_BYTES = 64 * 2**20
+
 #: +x, -x, +y, -y.
 AXIS_DIRECTIONS = readonly([(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)])
 
@@ -238,15 +242,25 @@ class Scene:
         parts = group.parts
         n_dir = 4 if directions is None else len(directions)
         if directions is None:
-            # broad phase: along x the boxes must overlap in y, along y in x
+            # broad phase: along x the boxes must overlap in y, along y in x (by mover
+            # parts in chunks: the boxes' differences are floats, one per pair)
             mid, half = self._mid, self._half
-            apart = np.abs(mid[parts][:, None] - mid) >= half[parts][:, None] + half
-            near = ~(apart[..., 0] & apart[..., 1]) & group.other_t
+            rows_step = max(1, _CHUNK_BYTES // (48 * len(mid)))
+            near = np.empty(group.other_t.shape, dtype=bool)
+            for r0 in range(0, len(parts), rows_step):
+                rp = parts[r0 : r0 + rows_step]
+                apart = np.abs(mid[rp][:, None] - mid) >= half[rp][:, None] + half
+                near[r0 : r0 + rows_step] = ~(apart[..., 0] & apart[..., 1])
+            near &= group.other_t
         else:
             near = group.other_t
-        a, b = np.nonzero(near)  # sorted by mover part
+        pairs_a, pairs_b = np.nonzero(near)  # sorted by mover part
         travel = np.full((n_dir, len(parts)), np.inf)
-        if len(a):
+        k = self._verts.shape[1]
+        # pairs in chunks of bounded memory (one chunk is all of a riddle-sized scene)
+        step = max(1, _CHUNK_BYTES // (8 * (k * k + (24 + 4 * n_dir) * k + 8)))
+        for lo in range(0, len(pairs_a), step):
+            a, b = pairs_a[lo : lo + step], pairs_b[lo : lo + step]
             vt, nt = self._soa()
             pa = parts[a]
             va, na = vt.take(pa, axis=2), nt.take(pa, axis=2)  # (2, K, pairs), contiguous
@@ -260,7 +274,8 @@ class Scene:
                 speed = np.einsum("ij,ihp->hpj", directions.T, axes) + 0.0  # (2K, pairs, D)
                 limits = slide_limits(g, speed, self.eps).T
             first = np.flatnonzero(np.concatenate([[True], a[1:] != a[:-1]]))
-            travel[:, a[first]] = np.minimum.reduceat(limits, first, axis=1)
+            rows = a[first]  # distinct within a chunk: a is sorted
+            travel[:, rows] = np.minimum(travel[:, rows], np.minimum.reduceat(limits, first, axis=1))
         travel = travel.T
         if group.starts is not None:
             travel = np.minimum.reduceat(travel, group.starts, axis=0)
@@ -284,26 +299,34 @@ class Scene:
         va = v[parts]
         rel = va - c[:, None, :]
         reach = np.sqrt((rel * rel).sum(axis=2).max(axis=1)) + self.eps
-        # broad phase: the other part's box must meet the disc the mover part sweeps
-        gap = np.maximum(np.abs(self._mid[:, None, :] - c) - self._half[:, None, :], 0.0)
-        near = (gap * gap).sum(axis=2) < reach * reach
-        near &= group.other
-        b, a = np.nonzero(near)
         m = len(centres)
-        if len(a):
-            # exact second filter: a turn keeps every point at its distance from the
-            # centre, so parts whose distance ranges are apart can never meet
-            lo_a, hi_a = _radial_range(va[a], c[a])
-            lo_b, hi_b = _radial_range(v[b], c[a])
-            keep = (lo_a < hi_b + self.eps) & (lo_b < hi_a + self.eps)
-            a, b = a[keep], b[keep]
-        if len(a) == 0:
-            return np.full(m, np.inf), np.full(m, np.inf)
-        turns = turn_limits(va[a], n[parts[a]], v[b], n[b], c[a], self.eps)
         out = np.full((2, m), np.inf)
-        row = group.row[a]
-        np.minimum.at(out[0], row, turns[0])
-        np.minimum.at(out[1], row, turns[1])
+        k = v.shape[1]
+        # in chunks of bounded memory: broad phase by mover parts, pairs for the kernel
+        rows_step = max(1, _CHUNK_BYTES // (48 * len(v)))
+        step = max(1, _CHUNK_BYTES // (16 * 24 * k * k))  # turn_limits' (3, 2, K, K) complex arrays
+        for r0 in range(0, len(parts), rows_step):
+            rs = slice(r0, r0 + rows_step)
+            # broad phase: the other part's box must meet the disc the mover part sweeps
+            gap = np.maximum(np.abs(self._mid[:, None, :] - c[rs]) - self._half[:, None, :], 0.0)
+            near = (gap * gap).sum(axis=2) < reach[rs] * reach[rs]
+            near &= group.other[:, rs]
+            b, a = np.nonzero(near)
+            a += r0
+            for lo in range(0, len(a), step):
+                ca, cb = a[lo : lo + step], b[lo : lo + step]
+                # exact second filter: a turn keeps every point at its distance from the
+                # centre, so parts whose distance ranges are apart can never meet
+                lo_a, hi_a = _radial_range(va[ca], c[ca])
+                lo_b, hi_b = _radial_range(v[cb], c[ca])
+                keep = (lo_a < hi_b + self.eps) & (lo_b < hi_a + self.eps)
+                ca, cb = ca[keep], cb[keep]
+                if len(ca) == 0:
+                    continue
+                turns = turn_limits(va[ca], n[parts[ca]], v[cb], n[cb], c[ca], self.eps)
+                row = group.row[ca]
+                np.minimum.at(out[0], row, turns[0])
+                np.minimum.at(out[1], row, turns[1])
         return out[0], out[1]
 
     # ------------------------------------------------------------------ queries

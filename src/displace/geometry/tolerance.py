@@ -5,7 +5,10 @@ are allowed, interior overlap is not.  Floating point needs one small length bel
 which two boundaries count as touching.  That length is *relative to the riddle's
 size*: ``eps = relative * size``, where ``size`` is the diagonal of the riddle's
 bounding box.  Every layer (kernel, planners, verifier) takes its tolerance from
-here, so they agree on what "touching" means.
+here, so they agree on what "touching" means.  Features the tolerance cannot
+represent (a part thinner than a few eps, vertices nearly coincident, a relative
+tolerance outside ``1e-12 … 1e-2``) are refused when a riddle is read
+(:mod:`displace.riddle.validation.degenerate` says where the line is, and why).
 
 Examples
 --------

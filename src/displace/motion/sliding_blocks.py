@@ -35,7 +35,7 @@ from ..geometry.polygon import axis_rectangle
 from ..riddle.pose import Pose
 from ..riddle.riddle import Riddle
 from .keys import StateKey
-from .lattice import absolute_lattice
+from .lattice import absolute_lattice, riddle_lattice
 from .move_model import MoveModel, SlideStop
 from .moves import Move, Translate
 from .successors import MoveGenerator
@@ -68,6 +68,10 @@ def qualifies(riddle: Riddle) -> str | None:
     lattice = absolute_lattice(riddle)
     if lattice is None:
         return "the coordinates have no common lattice"
+    if riddle_lattice(riddle) is None:
+        # the generic generator's lattice (which this one shares) holds the targets'
+        # offsets from their pieces' anchors: an anchor off the lattice leaves none
+        return "the targets' offsets from their pieces' anchors are off the lattice"
     if min(lattice) <= 100 * riddle.tol.eps:
         return "the lattice is not coarse compared with the tolerance"
     return None

@@ -161,6 +161,12 @@ class SolutionStats:
     """How many positions an exhausted search reached (the cluster of the start)."""
     proof: Proof | None = None
     """With the verdict ``unsolvable``: the proof (in the solution file beside the status)."""
+    note: str | None = None
+    """:func:`displace.solve`: more on the reason, in words (an answer found too late to verify)."""
+    bug_reports: tuple[str, ...] | None = None
+    """:func:`displace.solve`: the bug reports written when the verifier rejected an answer."""
+    rejected_moves: tuple[str, ...] | None = None
+    """:func:`displace.solve`: the moves left out of the search after the verifier rejected them."""
 
     def to_document(self) -> dict[str, Any]:
         """The fields as a JSON object, unset ones left out."""
@@ -171,6 +177,7 @@ class SolutionStats:
         """The statistics in a solution file (other keys are ignored)."""
         known = {f.name for f in fields(cls)}
         kw = {k: v for k, v in doc.items() if k in known}
+        kw |= {k: tuple(v) for k, v in kw.items() if isinstance(v, list)}
         if isinstance(kw.get("proof"), dict):
             kw["proof"] = Proof.from_document(kw["proof"])
         return cls(**kw)

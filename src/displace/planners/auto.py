@@ -76,6 +76,7 @@ from ..lattice.search import solve as solve_on_lattice
 from ..motion.keys import StateKey
 from ..motion.lattice import riddle_lattice
 from ..motion.move_model import MoveModel
+from ..motion.rejected import RejectedMoves
 from ..motion.sliding_blocks import LATTICE_MODEL, sliding_block_generator
 from ..motion.solution import Solution, SolutionStats, Verdict
 from ..motion.successors import MoveGenerator
@@ -151,6 +152,7 @@ class Auto(Planner):
         # the graph is built on first use: a riddle answered before any search
         # (a proof, one piece's plan) never pays for decomposing its walls
         self.riddle = riddle
+        self.rejected = RejectedMoves(riddle.tol.eps)
         self._graph: Graph | None = None
         #: whether breadth-first search and Dijkstra run on the lattice engine
         self.on_lattice = why_not(riddle) is None

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from typing import Any, ClassVar
 
 from ..motion.moves import Move
+from ..motion.rejected import RejectedMoves
 from ..motion.solution import Solution, SolutionStats, Verdict
 from ..motion.successors import MoveGenerator
 from ..motion.world import State
@@ -74,6 +75,8 @@ class Planner(ABC):
 
     def __init__(self, riddle: Riddle) -> None:
         self.riddle = riddle
+        #: moves the verifier rejected: every graph's successors leave them out
+        self.rejected = RejectedMoves(riddle.tol.eps)
         self.graph = self.build(riddle)
 
     @abstractmethod
@@ -152,9 +155,10 @@ class Planner(ABC):
                     user_hook(state, g, hv)
 
         t0 = time.perf_counter()
+        successors = self.rejected.filtered(graph.successors) if self.rejected else graph.successors
         result: SearchResult = algorithm(
             self.riddle.start_state(),
-            graph.successors,
+            successors,
             self.riddle.is_solved,
             heuristic=h,
             key=self._key_with_goal(graph),

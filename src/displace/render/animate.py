@@ -101,7 +101,7 @@ def animation_frames(
     pal = resolve_palette(palette)
     moves = list(solution.moves if isinstance(solution, Solution) else solution)
     plan = frame_plan(riddle, moves, frames_per_move=frames_per_move(fps, seconds_per_move))
-    _, ImageDraw = _pil()
+    _, ImageDraw = _pil("An animation (GIF or MP4)")
     frame_ms = max(10, round(1000 / fps))
     images, durations = [], []
     total = len(plan)
@@ -144,10 +144,11 @@ def write_mp4(path: str | Path, images: Sequence[Any], *, fps: float, hold: floa
     exe = shutil.which("ffmpeg")
     if exe is None:
         raise FFmpegNotFound(
-            "MP4 output needs ffmpeg, which is not installed (not on PATH); "
-            "write a .gif instead, or install ffmpeg"
+            "MP4 output needs the ffmpeg program, which is not on PATH: install it "
+            "(Debian/Ubuntu: apt-get install ffmpeg; macOS: brew install ffmpeg; "
+            "Windows: winget install ffmpeg), or write a .gif instead"
         )
-    Image, _ = _pil()
+    Image, _ = _pil("MP4 output")
     w, h = images[0].size
     W, H = w + w % 2, h + h % 2  # H.264 wants even sizes
     extra = max(0, round(hold * fps) - 1)

@@ -10,7 +10,7 @@ from typing import Any
 
 from ..exceptions import RendererNotAvailable
 from .drawing import POLYGON_KINDS, Drawing
-from .png import CAPTION_HEIGHT
+from .png import CAPTION_HEIGHT, INSTALL_RENDER
 
 __all__ = ["drawing_pdf"]
 
@@ -20,9 +20,9 @@ _DPI = 100.0
 def _mpl() -> Any:
     try:
         from matplotlib.figure import Figure
-    except ImportError as exc:  # pragma: no cover - depends on the environment
+    except ImportError as exc:  # depends on the environment (tests remove matplotlib by hand)
         raise RendererNotAvailable(
-            "PDF output needs matplotlib: pip install 'displace[render]'"
+            f"PDF output needs matplotlib, which is not installed: {INSTALL_RENDER}"
         ) from exc
     return Figure
 

@@ -37,12 +37,16 @@ CAPTION_HEIGHT = 22  # pixels of the caption band under the picture
 PixelMap = Callable[[tuple[float, float]], tuple[float, float]]
 
 
-def _pil() -> Any:
+#: what to install for the pictures and animations (printed literally, brackets and all)
+INSTALL_RENDER = "pip install 'displace[render]'"
+
+
+def _pil(what: str = "PNG output") -> Any:
     try:
         from PIL import Image, ImageDraw
-    except ImportError as exc:  # pragma: no cover - depends on the environment
+    except ImportError as exc:  # depends on the environment (tests remove Pillow by hand)
         raise RendererNotAvailable(
-            "PNG output needs Pillow: pip install 'displace[render]'"
+            f"{what} needs Pillow, which is not installed: {INSTALL_RENDER}"
         ) from exc
     return Image, ImageDraw
 

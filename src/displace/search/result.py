@@ -52,6 +52,8 @@ class Reason(StrEnum):
     INTERRUPTED = "interrupted"
     STUCK = "stuck"
     TRIALS = "trials"
+    INTERNAL_ERROR = "internal-error"
+    """Set by :func:`displace.solve`: every answer found was rejected by the verifier (a bug)."""
     RUNNING = "running"
 
 

@@ -17,20 +17,21 @@ invalid at move 1 (1 moves checked):
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Sequence
 
 import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from ..exceptions import InvalidMoveError, VerificationError
+from ..exceptions import InvalidMoveError, VerificationError, VerificationTimeout
 from ..motion.moves import Move, Rotate, Translate
 from ..motion.solution import Solution
 from ..riddle.pose import Pose, fold_angle
 from ..riddle.riddle import Piece, Riddle
 from .obstacles import Obstacles
 from .report import Report
-from .sweep import Parts, convex_parts, parts_at, slide_hulls, turn_hulls
+from .sweep import Parts, convex_parts, parts_at, slide_hulls, turn_chunks, turn_hulls
 
 __all__ = ["Verifier", "assert_valid", "verify_moves", "verify_solution"]
 
@@ -91,11 +92,12 @@ class Verifier:
         *,
         start: Sequence[Pose] | None = None,
         require_solved: bool = True,
+        deadline: float | None = None,
     ) -> Report:
         """:func:`verify_moves` of this riddle."""
-        return _run(self, moves, start, (), require_solved)
+        return _run(self, moves, start, (), require_solved, deadline)
 
-    def solution(self, solution: Solution) -> Report:
+    def solution(self, solution: Solution, *, deadline: float | None = None) -> Report:
         """:func:`verify_solution` of this riddle."""
         riddle = self.riddle
         if solution.status != "solved":
@@ -104,7 +106,7 @@ class Verifier:
         if solution.poses and len(solution.poses) != len(solution.moves):
             problem = f"solution lists {len(solution.poses)} poses for {len(solution.moves)} moves"
             return Report(False, (problem,), riddle.start_state(), None, 0)
-        return _run(self, solution.moves, None, solution.poses, True)
+        return _run(self, solution.moves, None, solution.poses, True, deadline)
 
     def replay(self, state: tuple[Pose, ...], at_start: bool) -> tuple[_Replay, list[str]]:
         """A replay from ``state`` and the state's problems (remembered for the riddle's start)."""
@@ -184,8 +186,12 @@ class _Replay:
                 out.append(f"start: {pid} {verb} {hit}")
         return out
 
-    def play(self, move: Translate | Rotate) -> list[str]:
-        """Check ``move`` in the current state; apply it when it is legal."""
+    def play(self, move: Translate | Rotate, deadline: float | None = None) -> list[str]:
+        """Check ``move`` in the current state; apply it when it is legal.
+
+        A long turn is checked in chunks (:func:`.sweep.turn_chunks`), with the
+        ``deadline`` looked at between them.
+        """
         try:
             i = self.riddle.index(move.piece)
         except KeyError:
@@ -196,17 +202,23 @@ class _Replay:
         pose = self.state[i]
         parts = self._parts(i, pose)
         if isinstance(move, Translate):
-            region, verb = slide_hulls(parts, move.dx, move.dy), "sweeps into"
+            verb = "sweeps into"
+            hits = self.obstacles.hits(
+                slide_hulls(parts, move.dx, move.dy), self._others(i), self.perimeter[i]
+            )
         else:
+            verb = "turns into"
+            hits = []
             # parts whose distances from the centre no obstacle shares cannot meet one
             near = self._within_reach(i, parts, (pose.x, pose.y))
-            region = (
-                turn_hulls(parts[near], (pose.x, pose.y), move.degrees, self.obstacles.eps)
-                if near.any()
-                else None
-            )
-            verb = "turns into"
-        hits = [] if region is None else self.obstacles.hits(region, self._others(i), self.perimeter[i])
+            centre, eps = (pose.x, pose.y), self.obstacles.eps
+            for start, degrees in turn_chunks(parts[near], centre, move.degrees, eps):
+                if deadline is not None and time.perf_counter() > deadline:
+                    raise VerificationTimeout(f"verification stopped at its deadline in move '{move}'")
+                turned = self._parts(i, pose.rotated(start))[near]
+                region = turn_hulls(turned, centre, degrees, eps)
+                if hits := self.obstacles.hits(region, self._others(i), self.perimeter[i]):
+                    break
         if hits:
             return [f"{piece.id} {'leaves' if h.kind == 'border' else verb} {h}" for h in hits]
         new = move.apply(pose)
@@ -252,6 +264,7 @@ def _run(
     start: Sequence[Pose] | None,
     claimed: Sequence[Pose],
     require_solved: bool,
+    deadline: float | None = None,
 ) -> Report:
     riddle = setup.riddle
     state = tuple(start) if start is not None else riddle.start_state()
@@ -262,6 +275,8 @@ def _run(
     if problems:
         return Report(False, tuple(problems), state, 0, 0)
     for k, raw in enumerate(moves, 1):
+        if deadline is not None and time.perf_counter() > deadline:
+            raise VerificationTimeout(f"verification stopped at its deadline after {k - 1} moves")
         try:
             move = Move.parse(raw) if isinstance(raw, str) else raw
         except InvalidMoveError as exc:
@@ -269,7 +284,7 @@ def _run(
         head = f"move {k} '{move}'"
         if not isinstance(move, Translate | Rotate):
             return Report(False, (f"{head}: not a move",), replay.state, k, k)
-        if problems := replay.play(move):
+        if problems := replay.play(move, deadline):
             return Report(False, tuple(f"{head}: {p}" for p in problems), replay.state, k, k)
         if k <= len(claimed):
             want = claimed[k - 1]
@@ -288,6 +303,7 @@ def verify_moves(
     *,
     start: Sequence[Pose] | None = None,
     require_solved: bool = True,
+    deadline: float | None = None,
 ) -> Report:
     """Replay ``moves`` from ``start`` (default: the riddle's start) and check each one.
 
@@ -295,6 +311,9 @@ def verify_moves(
     stay inside the border and not overlap a wall or another piece beyond the
     tolerance.  With ``require_solved`` every target must hold at the end.  Moves
     may be given in their text form.  Verification stops at the first illegal move.
+    With a ``deadline`` (a :func:`time.perf_counter` value) a replay still running
+    then raises :class:`~displace.exceptions.VerificationTimeout` (checked between
+    moves, and between the pieces of a long turn).
 
     Examples
     --------
@@ -306,15 +325,20 @@ def verify_moves(
     >>> bool(verify_moves(r, ["M -y 1"], require_solved=False))
     True
     """
-    return Verifier(riddle).moves(moves, start=start, require_solved=require_solved)
+    return Verifier(riddle).moves(
+        moves, start=start, require_solved=require_solved, deadline=deadline
+    )
 
 
-def verify_solution(riddle: Riddle, solution: Solution) -> Report:
+def verify_solution(
+    riddle: Riddle, solution: Solution, *, deadline: float | None = None
+) -> Report:
     """Verify a :class:`~displace.motion.solution.Solution` that claims to solve ``riddle``.
 
     Besides :func:`verify_moves`, the pose each move claims (``to``) must equal the
     replayed pose (within eps, and 1e-6 degrees).  A solution whose status is not
-    ``solved`` is reported invalid: there is nothing to verify.
+    ``solved`` is reported invalid: there is nothing to verify.  ``deadline`` as
+    for :func:`verify_moves`.
 
     Examples
     --------
@@ -324,7 +348,7 @@ def verify_solution(riddle: Riddle, solution: Solution) -> Report:
     >>> verify_solution(r, sol).valid
     True
     """
-    return Verifier(riddle).solution(solution)
+    return Verifier(riddle).solution(solution, deadline=deadline)
 
 
 def assert_valid(

@@ -1,10 +1,8 @@
 """The obstacles a moving piece must avoid, and how much a swept region hits them.
 
-Overlap counts only beyond the tolerance.  An overlap is *significant* when its area
-exceeds ``eps * perimeter`` of the moving piece, or when one of its connected
-components is thicker than ``eps`` (thickness ``2 * area / boundary length``, the
-depth of a sliver).  Touching and sliding along a shared edge give zero area; a
-graze shallower than eps is ignored; a corner clipped deeper than a few eps is not.
+Overlap counts only beyond the tolerance, by the rule of
+:mod:`displace.riddle.validation.overlap` (:func:`judge`), which
+validation uses for the start too.
 
 Examples
 --------
@@ -28,6 +26,7 @@ import shapely
 from numpy.typing import NDArray
 
 from ..riddle.riddle import Riddle
+from ..riddle.validation.overlap import judge, measure, significant
 
 __all__ = ["Hit", "Obstacles", "measure", "significant"]
 
@@ -53,41 +52,6 @@ class Hit:
         if self.kind == "border":
             return f"the border (area outside {self.area:.3g})"
         return f"{self.kind} {self.id} (overlap area {self.area:.3g})"
-
-
-def measure(region: shapely.Geometry) -> tuple[float, float]:
-    """``(area, thickness)`` of an overlap region; thickness is the largest ``2A/L`` of a part.
-
-    Examples
-    --------
-    >>> measure(shapely.box(0, 0, 10, 0.1))
-    (1.0, 0.099...)
-    >>> measure(shapely.Polygon())
-    (0.0, 0.0)
-    """
-    parts = shapely.get_parts(region)
-    areas = shapely.area(parts)
-    keep = areas > 0.0
-    if not keep.any():
-        return 0.0, 0.0
-    lengths = shapely.length(parts[keep])
-    depth = float((2.0 * areas[keep] / lengths).max())
-    return float(areas.sum()), depth
-
-
-def significant(area: float, depth: float, eps: float, perimeter: float) -> bool:
-    """Whether an overlap of this area and thickness is beyond the tolerance.
-
-    Examples
-    --------
-    >>> significant(1e-4, 5e-7, eps=1e-5, perimeter=4.0)   # a long thin graze
-    True
-    >>> significant(1e-9, 1e-5 / 4, eps=1e-5, perimeter=4.0)
-    False
-    >>> significant(4e-6, 1e-3, eps=1e-5, perimeter=4.0)   # a small deep corner clip
-    True
-    """
-    return area > eps * perimeter or depth > eps
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,13 +92,24 @@ class Obstacles:
             obs_idx, reg_idx = tree.query(obstacles, predicate="intersects")
             for j in np.unique(obs_idx):
                 cand = region[reg_idx[obs_idx == j]]
-                overlap = shapely.union_all(shapely.intersection(cand, obstacles[j]))
-                area, depth = measure(overlap)
-                if significant(area, depth, self.eps, perimeter):
+                overlap = _union_of_areas(shapely.intersection(cand, obstacles[j]))
+                counts, area, depth = judge(overlap, self.eps, perimeter)
+                if counts:
                     found.append(Hit(kinds[j], ids[j], area, depth))
         outside = region[~shapely.within(region, self.border)]
         if len(outside):
-            area, depth = measure(shapely.union_all(shapely.difference(outside, self.border)))
-            if significant(area, depth, self.eps, perimeter):
+            overlap = _union_of_areas(shapely.difference(outside, self.border))
+            counts, area, depth = judge(overlap, self.eps, perimeter)
+            if counts:
                 found.append(Hit("border", "", area, depth))
         return found
+
+
+def _union_of_areas(pieces: NDArray[np.object_]) -> shapely.Geometry:
+    """The union of the pieces that have an area.
+
+    Touching leaves lines and points, which add nothing to an overlap's area or
+    thickness; leaving them out first matters, because GEOS takes seconds to node
+    hundreds of collinear segments (a many-sided piece sliding along a wall).
+    """
+    return shapely.union_all(pieces[shapely.area(pieces) > 0.0])

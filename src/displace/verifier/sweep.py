@@ -30,7 +30,18 @@ from numpy.typing import NDArray
 
 from ..riddle.pose import Pose, place
 
-__all__ = ["convex_parts", "parts_at", "slide_hulls", "turn_hulls", "turn_samples"]
+__all__ = [
+    "TURN_CHUNK",
+    "convex_parts",
+    "parts_at",
+    "slide_hulls",
+    "turn_chunks",
+    "turn_hulls",
+    "turn_samples",
+]
+
+#: samples per chunk of a long turn: bounds the memory and the time of one check
+TURN_CHUNK = 500
 
 Point = tuple[float, float]
 Parts = NDArray[np.float64]  # shape (parts, vertices per part, 2)
@@ -102,6 +113,30 @@ def turn_samples(radius: float, degrees: float, eps: float) -> int:
     step = 2.0 * math.acos(1.0 - ratio) if ratio < 1.0 else math.pi
     step = min(step, math.pi / 16.0)
     return max(1, math.ceil(sweep / step))
+
+
+def turn_chunks(
+    parts: Parts, centre: Point, degrees: float, eps: float
+) -> list[tuple[float, float]]:
+    """A turn cut into ``(start, degrees)`` pieces of at most :data:`TURN_CHUNK` samples each.
+
+    Checked one after the other, the pieces cover the same sweep at the same
+    resolution; no piece is a full turn unless the whole turn is.  No parts: nothing
+    to check.
+
+    Examples
+    --------
+    >>> square = convex_parts([(1, 0), (2, 0), (2, 1), (1, 1)])
+    >>> turn_chunks(square, (0.0, 0.0), 90.0, 1e-3)
+    [(0.0, 90.0)]
+    >>> len(turn_chunks(square, (0.0, 0.0), 90.0, 1e-9))   # 52,523 samples
+    106
+    """
+    if len(parts) == 0:
+        return []
+    radius = float(np.sqrt(((parts - np.asarray(centre, dtype=float)) ** 2).sum(axis=-1)).max())
+    k = max(1, math.ceil(turn_samples(radius, degrees, eps) / TURN_CHUNK))
+    return [(j * degrees / k, degrees / k) for j in range(k)]
 
 
 def turn_hulls(parts: Parts, centre: Point, degrees: float, eps: float) -> NDArray[np.object_]:

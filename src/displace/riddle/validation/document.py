@@ -5,7 +5,10 @@ pydantic models in :mod:`displace.riddle.format`), then every element that parse
 on its own, so one bad piece hides nothing else: too few distinct vertices, zero
 area, self-intersection (with the crossing point), duplicate ids, targets naming
 unknown pieces, and at the start a piece outside the border or overlapping a
-wall or another piece (both named, with the overlap area).  Odd but legal
+wall or another piece (both named, with the overlap area); and degenerate
+geometry, which the tolerance cannot represent (:mod:`.degenerate`: slivers,
+pieces smaller than the tolerance, nearly coincident vertices, a tolerance out
+of range, a rotation step that does not divide 360°).  Odd but legal
 riddles get warnings: a target pose that overlaps a wall or leaves the border, a
 piece that can never move, a main piece without a target.
 
@@ -20,6 +23,12 @@ from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from ..format import FORMAT, PieceSpec, RiddleDocument, TargetSpec, WallSpec
 from ..problems import Problem, json_path
+from .degenerate import (
+    MAX_RELATIVE_TOLERANCE,
+    MIN_RELATIVE_TOLERANCE,
+    polygon_problems,
+    riddle_scale_problems,
+)
 from .ids import check_ids
 from .outline import check_polygon
 from .pieces import check_pieces
@@ -96,6 +105,8 @@ def _parsed(model: type[BaseModel], value: Any) -> Any:
 
 def _geometry_problems(raw: dict, doc: RiddleDocument | None) -> list[Problem]:
     """Checks on every element that parses on its own, so one bad piece hides nothing else."""
+    import shapely
+
     problems: list[Problem] = []
     walls = _elements(raw, "walls", WallSpec, doc.walls if doc else None)
     pieces = _elements(raw, "pieces", PieceSpec, doc.pieces if doc else None)
@@ -107,8 +118,17 @@ def _geometry_problems(raw: dict, doc: RiddleDocument | None) -> list[Problem]:
         pts = doc.border if doc else [tuple(map(float, p)) for p in border_raw]
         border, probs = check_polygon("border", pts)
         problems += probs
+        if border is not None:
+            shapely.prepare(border)  # many containment tests follow
 
-    eps = _scale(border, pieces, walls) * (doc.tolerance if doc else 1e-6)
+    scale = _scale(border, pieces, walls)
+    eps = scale * (doc.tolerance if doc else 1e-6)
+    if doc is not None:
+        problems += riddle_scale_problems(doc, scale)
+        # a tolerance out of range is reported above; the rest is judged by the nearest sensible one
+        eps = scale * min(max(doc.tolerance, MIN_RELATIVE_TOLERANCE), MAX_RELATIVE_TOLERANCE)
+    if border is not None:
+        problems += polygon_problems("border", "the border", pts, eps)
     wall_geoms, probs = check_walls(walls, border, eps)
     problems += probs
     problems += check_ids(walls, pieces)

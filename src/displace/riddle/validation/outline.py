@@ -1,8 +1,9 @@
 """The checker of one polygon (the border, a wall's, a piece's), and the overlap measures.
 
 A polygon needs three distinct vertices, an area, and no edges that meet where
-a simple polygon's must not (the crossing point is named).  Overlaps count when
-their area exceeds ``eps × perimeter``: touching is not overlap.
+a simple polygon's must not (the crossing point is named).  Overlaps count by
+the verifier's rule (:mod:`.overlap`): an area above ``eps × perimeter``, or a
+part thicker than eps; touching is not overlap.
 
 Examples
 --------
@@ -16,10 +17,14 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 from ...geometry.polygon import first_self_intersection, signed_area
 from ..problems import Problem
+from .degenerate import simple_without_crossing
+from .overlap import judge
 
-__all__ = ["area_eps", "check_polygon", "outside_area", "overlap_area"]
+__all__ = ["beyond_border", "check_polygon", "counts", "outside_area", "overlap_area"]
 
 
 def check_polygon(path: str, points: Any) -> tuple[Any, list[Problem]]:
@@ -30,11 +35,12 @@ def check_polygon(path: str, points: Any) -> tuple[Any, list[Problem]]:
     dedup = [p for k, p in enumerate(pts) if p != pts[k - 1]] if len(pts) > 1 else pts
     if len(set(dedup)) < 3:
         return None, [Problem("error", path, f"fewer than 3 distinct vertices ({len(set(dedup))})")]
-    ring = shapely.LinearRing(dedup)
+    ring = shapely.linearrings(np.asarray(dedup, dtype=float))  # arrays: fast for 2000 vertices
     poly = shapely.Polygon(ring)
     x0, y0, x1, y1 = poly.bounds
     extent = max(math.hypot(x1 - x0, y1 - y0), 1e-300)
-    crossing = first_self_intersection(dedup)
+    simple = simple_without_crossing(dedup)  # convex, or GEOS says so: the fast common case
+    crossing = None if simple else first_self_intersection(dedup)
     if crossing is None and abs(signed_area(dedup)) <= 1e-12 * extent * extent:
         return None, [Problem("error", path, "zero area (all vertices on one line)")]
     if crossing is not None:
@@ -47,7 +53,7 @@ def check_polygon(path: str, points: Any) -> tuple[Any, list[Problem]]:
                 f"meets edge {j} ({_fmt(dedup[j])}–{_fmt(dedup[(j + 1) % len(dedup)])}) at {_fmt((x, y))}",
             )
         ]
-    if not poly.is_valid:
+    if not simple and not poly.is_valid:
         return None, [
             Problem("error", path, f"not a simple polygon: {shapely.is_valid_reason(poly)}")
         ]
@@ -58,13 +64,25 @@ def _fmt(p: tuple[float, float]) -> str:
     return f"({p[0]:.6g}, {p[1]:.6g})"
 
 
-def area_eps(geom: Any, eps: float) -> float:
-    """Overlap areas below eps × perimeter are contact, not overlap."""
-    return eps * max(geom.length, eps)
+def counts(region: Any, geom: Any, eps: float) -> bool:
+    """Whether ``region`` (``geom``'s overlap with something) is beyond the tolerance.
+
+    The verifier's rule (:mod:`.overlap`): an area above eps × perimeter of
+    ``geom``, or a part thicker than eps — a thin wall poking deep into a piece
+    counts — or a wedge deeper than a few eps.
+    """
+    return judge(region, eps, max(geom.length, eps))[0]
+
+
+def beyond_border(geom: Any, border: Any, eps: float) -> bool:
+    """Whether ``geom`` reaches outside ``border`` beyond the tolerance."""
+    return outside_area(geom, border) > 0 and counts(geom.difference(border), geom, eps)
 
 
 def outside_area(geom: Any, border: Any) -> float:
-    """The area of ``geom`` outside ``border``."""
+    """The area of ``geom`` outside ``border`` (a prepared border answers the common case fast)."""
+    if border.contains(geom):
+        return 0.0
     return float(geom.difference(border).area)
 
 

@@ -8,7 +8,7 @@ from ...geometry.polygon import centroid
 from ..format import PieceSpec, TargetSpec
 from ..pose import Pose, place
 from ..problems import Problem
-from .outline import area_eps, outside_area, overlap_area
+from .outline import beyond_border, counts, overlap_area
 
 __all__ = ["check_targets"]
 
@@ -31,6 +31,7 @@ def check_targets(
     import shapely
 
     problems: list[Problem] = []
+    wall_tree = shapely.STRtree([g for _, g in walls])
     by_id = {p.id: (i, p, g) for i, p, g in piece_geoms}
     targeted: dict[str, int] = {}
     for k, t in targets:
@@ -60,7 +61,7 @@ def check_targets(
         anchor = p.anchor if p.anchor is not None else tuple(centroid(p.polygon).tolist())
         pose = Pose(t.anchor[0], t.anchor[1], p.angle if t.angle is None else t.angle)
         tg = shapely.Polygon(place(p.polygon, anchor, p.angle, pose)).buffer(0)
-        if border is not None and outside_area(tg, border) > area_eps(tg, eps):
+        if border is not None and beyond_border(tg, border, eps):
             problems.append(
                 Problem(
                     "warning",
@@ -68,8 +69,8 @@ def check_targets(
                     f"the target pose of {t.piece!r} lies partly outside the border",
                 )
             )
-        for wid, wg in walls:
-            if overlap_area(tg, wg) > area_eps(tg, eps):
+        for wid, wg in (walls[k] for k in sorted(wall_tree.query(tg))):
+            if overlap_area(tg, wg) > 0 and counts(tg.intersection(wg), tg, eps):
                 problems.append(
                     Problem(
                         "warning",

@@ -1,4 +1,4 @@
-"""The checker of the walls: each a valid polygon, and (a warning) inside the border."""
+"""The checker of the walls: each a valid polygon the tolerance can hold, and (a warning) inside the border."""
 
 from __future__ import annotations
 
@@ -6,7 +6,8 @@ from typing import Any
 
 from ..format import WallSpec
 from ..problems import Problem
-from .outline import area_eps, check_polygon, outside_area
+from .degenerate import polygon_problems
+from .outline import beyond_border, check_polygon
 
 __all__ = ["check_walls"]
 
@@ -21,8 +22,9 @@ def check_walls(
         geom, probs = check_polygon(f"walls[{i}].polygon", w.polygon)
         problems += probs
         if geom is not None:
+            problems += polygon_problems(f"walls[{i}].polygon", f"wall {w.id!r}", w.polygon, eps)
             geoms.append((w.id, geom))
-            if border is not None and outside_area(geom, border) > area_eps(geom, eps):
+            if border is not None and beyond_border(geom, border, eps):
                 problems.append(
                     Problem("warning", f"walls[{i}]", f"wall {w.id!r} reaches outside the border")
                 )

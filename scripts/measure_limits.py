@@ -1,0 +1,74 @@
+"""Measure validation and solve at the documented limits, and the time limit on slow riddles.
+
+Usage: ``python scripts/measure_limits.py [--limit S] [--runs N]``.  Prints, for each
+riddle at a limit (200 pieces, 2000 vertices, 2000 walls, a 4 MiB file; built by
+``tests/limits/large_riddles.py``), the median validation time over ``N`` runs (wall
+and processor seconds: on a loaded machine the second is the one to trust) and
+one solve under a time limit of ``S`` seconds (its time, verdict and growth of
+resident memory); then the slow riddles of ``tests/limits/slow_riddles.py`` under
+the same limit, against the promise ``S × 1.1 + 0.2``.  Timings on a shared
+machine are rough: compare within one run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "limits"))
+
+import large_riddles  # noqa: E402
+import slow_riddles  # noqa: E402
+
+from displace import solve  # noqa: E402
+from displace.riddle.io import _from_text  # noqa: E402
+from displace.search import Budget  # noqa: E402
+from displace.search.budget import rss_mb  # noqa: E402
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--limit", type=float, default=2.0, help="solve time limit (seconds)")
+    parser.add_argument("--runs", type=int, default=3, help="validation runs per riddle")
+    args = parser.parse_args()
+    promise = args.limit * 1.1 + 0.2
+    print(
+        f"{'riddle':16} {'MiB':>5} {'validate s':>10} {'(cpu s)':>8} {'solve s':>8} {'verdict':>16}"
+        f" {'RSS+ MB':>8}"
+    )
+    for name in ("most_pieces", "most_vertices", "most_walls", "largest_file"):
+        obj = getattr(large_riddles, name)()
+        text = obj if isinstance(obj, str) else json.dumps(obj)
+        times, cpu = [], []
+        for _ in range(args.runs):
+            t0, c0 = time.perf_counter(), time.process_time()
+            riddle, problems = _from_text(text)
+            times.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
+        assert riddle is not None, [str(p) for p in problems]
+        before, t0 = rss_mb(), time.perf_counter()
+        sol = solve(riddle, budget=Budget(seconds=args.limit))
+        took = time.perf_counter() - t0
+        verdict = f"{sol.status}/{sol.stats.reason}"
+        print(f"{name:16} {len(text) / 2**20:5.2f} {statistics.median(times):10.3f} "
+              f"{statistics.median(cpu):8.3f} {took:8.2f} "
+              f"{verdict:>16} {rss_mb() - before:8.0f}")  # fmt: skip
+    print(f"\nslow riddles, limit {args.limit:g} s (promise {promise:.2f} s)")
+    for make in (slow_riddles.walled_off, slow_riddles.slow_turns, slow_riddles.slow_to_verify,
+                 slow_riddles.sliding_pen):  # fmt: skip
+        riddle = make()
+        t0 = time.perf_counter()
+        sol = solve(riddle, budget=Budget(seconds=args.limit))
+        took = time.perf_counter() - t0
+        print(f"{riddle.name:20} {took:6.2f} s {sol.status}/{sol.stats.reason}"
+              f" {'held' if took <= promise else 'OVERSHOT'}")  # fmt: skip
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,315 @@
+"""Solving with the verifier in the loop: one time limit for everything, and never a crash.
+
+:func:`verified_solve` is what :func:`displace.solve` runs.  It builds the
+planner, searches, has the independent verifier replay the answer, cleans the
+answer up, and keeps every step inside the one budget the caller gave:
+
+* **One clock.**  ``budget.seconds`` covers building the planner, the search,
+  verification and clean-up.  The search may use :data:`PLANNER_SHARE` of it;
+  the verification of a found answer may run until ``LIMIT_SLACK`` past the
+  limit (then the answer is ``gave_up``: found, but not proven in time);
+  clean-up only uses what is left before the limit.  A search polls its clock
+  between expansions, and one expansion can be long (a turn of a many-sided
+  piece about a far anchor); so in the main thread an alarm (:mod:`.alarm`) at
+  ``limit × 1.02 + 0.05`` s stops whatever still runs then, with the statistics
+  so far (reason ``seconds``).  In other threads the limit is cooperative only.
+* **A rejected move is a bug, not a crash.**  When the verifier rejects an
+  answer, the evidence goes to a bug report (:mod:`.bug_report`), the
+  rejected move is excluded at the state it was made from
+  (:class:`~displace.motion.rejected.RejectedMoves`, which every planner's
+  successor function honours), and the search runs again within what is left
+  of the budget.  Only when no verified answer turns up (the budget ends, the
+  graph without those moves is exhausted, or :data:`MAX_REJECTIONS` answers
+  were rejected) is the answer ``gave_up`` with reason ``internal-error``.  An
+  exception inside a planner is reported the same way.
+* **Ctrl-C** (``KeyboardInterrupt``) at any point returns at once with the
+  statistics so far: ``gave_up`` with reason ``interrupted``, or the verified
+  answer when only its clean-up was interrupted.
+
+The answer's ``stats`` gain ``total_seconds``, ``verified``, ``found_moves`` and,
+after a bug, ``bug_reports`` (paths) and ``rejected_moves``.
+
+Examples
+--------
+>>> from displace.riddle.io import load
+>>> from displace.search import Budget
+>>> sol = verified_solve(load("thesis/obstacles-2"), budget=Budget(seconds=30))
+>>> sol.status, sol.stats.verified, sol.stats.total_seconds < 33.2
+(<Verdict.SOLVED: 'solved'>, True, True)
+"""
+
+from __future__ import annotations
+
+import time
+import traceback
+from collections.abc import Callable
+from contextlib import suppress
+from dataclasses import replace
+from typing import Any
+
+from ..exceptions import UnknownNameError, UnsupportedRiddleError, VerificationTimeout
+from ..motion.solution import Solution, SolutionStats, Verdict, replay_poses
+from ..planners.base import Planner
+from ..planners.registry import get_planner
+from ..riddle.riddle import Riddle
+from ..search import Budget, Reason
+from ..verifier import Verifier
+from ..verifier.report import Report
+from .alarm import Alarm, DeadlineReached, alarm_at
+from .bug_report import write_bug_report
+
+__all__ = ["INTERNAL_ERROR", "LIMIT_SLACK", "MAX_REJECTIONS", "PLANNER_SHARE", "verified_solve"]
+
+PLANNER_SHARE = 0.85
+"""The share of the time limit the search may use; the rest is for verification and clean-up."""
+LIMIT_SLACK = (0.02, 0.05)
+"""Whatever still runs at ``limit × (1 + 0.02) + 0.05`` s stops there: the hard deadline.
+
+It leaves room, within the promised ``limit × 1.1 + 0.2`` s, for the one call into
+numpy or GEOS that is running when the alarm rings (Python handles a signal only
+between two bytecodes)."""
+MAX_REJECTIONS = 8
+"""Rejected answers after which the solve gives up with reason ``internal-error``."""
+INTERNAL_ERROR = Reason.INTERNAL_ERROR
+_UNVERIFIED = "an answer was found, but its verification did not finish within the time limit"
+
+
+def verified_solve(
+    riddle: Riddle,
+    *,
+    planner: str = "auto",
+    search: str | None = None,
+    heuristic: str | None = None,
+    budget: Budget | None = None,
+    progress: Callable[[Any], None] | None = None,
+    cancel: Any = None,
+    cleanup: bool = True,
+    metric: str = "moves",
+) -> Solution:
+    """Solve ``riddle``: search, verify, clean up, all within ``budget``; never raises for a bug.
+
+    Parameters are those of :func:`displace.solve`.  Unknown planner, search or
+    heuristic names still raise :class:`~displace.exceptions.UnknownNameError` (a
+    usage error, not a bug), and a metric other than ``moves`` for a planner other
+    than ``auto`` :class:`~displace.exceptions.UnsupportedRiddleError`.
+    """
+    run = _Run(riddle, planner, search, heuristic, budget or Budget(), progress, cancel)
+    if metric != "moves":
+        if run.planner_cls.name != "auto":
+            raise UnsupportedRiddleError(f"metric {metric!r} is counted by the auto planner only")
+        run.extra["metric"] = metric
+    return run.solve(cleanup)
+
+
+class _Run:
+    """One call of :func:`verified_solve`: its clock, its planner and what it found."""
+
+    def __init__(self, riddle, planner, search, heuristic, budget, progress, cancel) -> None:
+        self.t0 = time.perf_counter()
+        self.riddle = riddle
+        self.planner_cls: type[Planner] = get_planner(planner)
+        self.search, self.heuristic = search, heuristic
+        self.budget, self.progress, self.cancel = budget, progress, cancel
+        limit = budget.seconds
+        self.limit = None if limit is None else self.t0 + limit
+        self.search_end = None if limit is None else self.t0 + PLANNER_SHARE * limit
+        self.hard_end = (
+            None if limit is None else self.t0 + limit * (1 + LIMIT_SLACK[0]) + LIMIT_SLACK[1]
+        )
+        self.totals = {"expanded": 0, "generated": 0, "seconds": 0.0}
+        self.bugs: list[str] = []
+        self.rejected: list[str] = []
+        self.last: Solution | None = None
+        self.alarm = Alarm()
+        #: what the planner's solve takes besides the search and the budget (the metric)
+        self.extra: dict[str, Any] = {}
+        self._verifier: Verifier | None = None
+
+    def verifier(self) -> Verifier:
+        """The riddle's verifier, set up once for the answer, the clean-up and the result."""
+        if self._verifier is None:
+            self._verifier = Verifier(self.riddle)
+        return self._verifier
+
+    # ---------------------------------------------------------------- the loop
+    def solve(self, cleanup: bool) -> Solution:
+        answer: Solution | None = None
+        # suppress: the alarm may ring between two guarded steps, or as it is stopped
+        with suppress(DeadlineReached), alarm_at(self.hard_end) as self.alarm:
+            answer = self._solve(cleanup)
+        return answer if answer is not None else self._gave_up(Reason.INTERRUPTED)
+
+    def _solve(self, cleanup: bool) -> Solution:
+        try:
+            planner = self.planner_cls(self.riddle)
+        except KeyboardInterrupt:
+            return self._gave_up(Reason.INTERRUPTED)
+        except MemoryError:
+            return self._gave_up(Reason.MEMORY)
+        except Exception as exc:  # a bug in displace: report it, answer "gave up"
+            return self._crashed("building the planner raised an exception", exc)
+        while True:
+            try:
+                sol = planner.solve(
+                    search=self.search,
+                    heuristic=self.heuristic,
+                    budget=self._left(),
+                    progress=self.progress,
+                    cancel=self.cancel,
+                    **self.extra,
+                )
+            except KeyboardInterrupt:
+                return self._gave_up(Reason.INTERRUPTED)
+            except MemoryError:
+                return self._gave_up(Reason.MEMORY)
+            except (UnsupportedRiddleError, UnknownNameError):
+                raise  # a usage error (a metric this riddle has not, a name), not a bug
+            except Exception as exc:
+                return self._crashed("the search raised an exception", exc)
+            self.alarm.heard()  # a search stopped by the alarm has returned its statistics
+            self.last = sol
+            assert sol.stats is not None
+            for k in self.totals:
+                self.totals[k] += getattr(sol.stats, k)
+            if sol.status is not Verdict.SOLVED:
+                if self.bugs:  # the graph lacked the rejected moves: nothing is proven
+                    return self._gave_up(INTERNAL_ERROR)
+                return self._final(sol)
+            try:
+                t_verify = time.perf_counter()
+                report = self.verifier().solution(sol, deadline=self.hard_end)
+                verify_seconds = time.perf_counter() - t_verify
+            except (VerificationTimeout, DeadlineReached):
+                return self._gave_up(Reason.SECONDS, note=_UNVERIFIED)
+            except KeyboardInterrupt:
+                return self._gave_up(Reason.INTERRUPTED)
+            if report:
+                break
+            if not self._reject(planner, sol, report):
+                return self._gave_up(INTERNAL_ERROR)
+        found = len(sol.moves)
+        if cleanup and not sol.optimal:
+            sol = self._cleaned(sol, verify_seconds)
+        return self._final(sol, found_moves=found, verified=True)
+
+    def _left(self) -> Budget:
+        """What is left of the budget for the next search."""
+        b = self.budget
+        seconds = None
+        if self.search_end is not None:
+            seconds = max(self.search_end - time.perf_counter(), 0.0)
+        nodes = None if b.nodes is None else max(b.nodes - self.totals["expanded"], 0)
+        return Budget(seconds=seconds, nodes=nodes, memory_mb=b.memory_mb)
+
+    def _reject(self, planner: Planner, sol: Solution, report: Report) -> bool:
+        """Report the bug and exclude the blamed move; ``False`` when there is nothing to exclude."""
+        k = report.failed_at
+        blamed = None
+        if k is None:  # every move passed but a target is missed: blame the last move
+            k = len(sol.moves)
+        if k >= 1:
+            move = sol.moves[k - 1]
+            state = replay_poses(self.riddle, sol.moves[: k - 1])[-1]
+            blamed = f"move {k} '{move}'"
+        details = {
+            "planner": planner.name,
+            "search": sol.stats.search if sol.stats else None,
+            "heuristic": sol.stats.heuristic if sol.stats else None,
+            "moves": [str(m) for m in sol.moves],
+            "failed_at": report.failed_at,
+            "problems": list(report.problems),
+            "rejected_before": list(self.rejected),
+            "action": "the search goes on without the blamed move" if blamed else "gave up",
+        }
+        self.bugs.append(self._report("the verifier rejected a planner's answer", details))
+        if blamed is None or len(self.bugs) >= MAX_REJECTIONS:
+            return False
+        planner.rejected.add(state, move)
+        self.rejected.append(blamed)
+        return True
+
+    def _cleaned(self, sol: Solution, verify_seconds: float) -> Solution:
+        """``sol`` shortened by clean-up within what is left of the limit (re-verified)."""
+        from ..cleanup import clean_moves
+
+        seconds = 2.0
+        if self.limit is not None:
+            seconds = min(seconds, self.limit - time.perf_counter() - verify_seconds)
+            if seconds <= verify_seconds:  # not even one candidate would be checked in time
+                return sol
+        try:
+            moves = clean_moves(
+                self.riddle, sol.moves, seconds=seconds, deadline=self.limit, verifier=self.verifier()
+            )
+            if len(moves) >= len(sol.moves):
+                return sol
+            cleaned = Solution.from_moves(
+                self.riddle, moves, status=Verdict.SOLVED, optimal=False, metric=sol.metric,
+                stats=sol.stats, model=sol.model,
+            )  # fmt: skip
+            if self.verifier().solution(cleaned, deadline=self.hard_end):
+                return cleaned
+            self.bugs.append(self._report(
+                "clean-up produced an answer the verifier rejects",
+                {"moves": [str(m) for m in sol.moves], "cleaned": [str(m) for m in moves]},
+            ))  # fmt: skip
+        except (KeyboardInterrupt, VerificationTimeout):
+            self.alarm.heard()  # the verified answer found before stands
+        return sol
+
+    def _report(self, what: str, details: dict[str, Any]) -> str:
+        """Write a bug report; its path, or why it could not be written (never an exception)."""
+        try:
+            return str(write_bug_report(what, self.riddle, details))
+        except OSError as exc:
+            return f"(no report written: {exc}) {what}"
+
+    # ---------------------------------------------------------------- answers
+    def _stats(self, **extra: Any) -> SolutionStats:
+        self.alarm.heard()
+        planner = self.planner_cls
+        base = (
+            self.last.stats
+            if self.last is not None and self.last.stats is not None
+            else SolutionStats(
+                planner=planner.name,
+                search=self.search or planner.default_search,
+                heuristic=self.heuristic or planner.default_heuristic,
+            )
+        )
+        changes: dict[str, Any] = dict(self.totals, seconds=round(self.totals["seconds"], 6))
+        if self.bugs:
+            changes["bug_reports"] = tuple(self.bugs)
+            changes["rejected_moves"] = tuple(self.rejected)
+        changes.update(extra)
+        if self.alarm and changes.get("reason", base.reason) == Reason.INTERRUPTED:
+            changes["reason"] = Reason.SECONDS  # the hard deadline, not Ctrl-C
+        changes["total_seconds"] = round(time.perf_counter() - self.t0, 6)
+        return replace(base, **changes)
+
+    def _final(self, sol: Solution, **extra: Any) -> Solution:
+        return replace(sol, stats=self._stats(**extra))
+
+    def _gave_up(self, reason: str, note: str | None = None) -> Solution:
+        extra: dict[str, Any] = {"reason": str(reason)}
+        if note:
+            extra["note"] = note
+        last = self.last
+        return Solution(
+            riddle=self.riddle.name,
+            status=Verdict.GAVE_UP,
+            metric=last.metric if last is not None else "moves",
+            stats=self._stats(**extra),
+            model=last.model if last is not None else "",
+        )
+
+    def _crashed(self, what: str, exc: BaseException) -> Solution:
+        details = {
+            "planner": self.planner_cls.name,
+            "search": self.search,
+            "heuristic": self.heuristic,
+            "exception": f"{type(exc).__name__}: {exc}",
+            "traceback": traceback.format_exception(exc),
+        }
+        self.bugs.append(self._report(what, details))
+        return self._gave_up(INTERNAL_ERROR, note=f"{what}: {type(exc).__name__}: {exc}")
