@@ -211,3 +211,14 @@ def test_docs_table_lists_every_layer():
         if name not in ("__init__", "__main__") and not re.search(rf"`{name}`", text)
     ]
     assert not missing, f"docs/architecture.md does not mention {missing}"
+
+
+def test_long_modules_say_why_at_their_top():
+    """A module over 400 lines starts with a one-line reason (``# Over 400 lines: ...``)."""
+    long = [
+        str(p.relative_to(PACKAGE))
+        for p in sorted(PACKAGE.rglob("*.py"))
+        if len(p.read_text(encoding="utf-8").splitlines()) > 400
+        and not p.read_text(encoding="utf-8").startswith("# Over 400 lines: ")
+    ]
+    assert not long, f"split them, or give the reason in their first line: {long}"

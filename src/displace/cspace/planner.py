@@ -1,3 +1,4 @@
+# Over 400 lines: the one-piece planner's stages (straight, one turn, roadmap) read in the order they run.
 """Plan the motion of one piece, all others fixed: slides at fixed angles joined by turns.
 
 :func:`plan_piece` (or a reusable :class:`PiecePlanner`) returns the moves that

@@ -1,3 +1,4 @@
+# Over 400 lines: the roadmap over angles: its nodes, its window edges and its search are one structure.
 """Components across orientations: a graph of (orientation, free component) joined by turns.
 
 A node is one connected component of the free region at one orientation; an

@@ -1,3 +1,4 @@
+# Over 400 lines: one class, the piece's configuration space: free regions, slides and turns share its caches.
 """The configuration space of one piece: where its anchor may be at each angle, the others fixed.
 
 :class:`PieceSpace` computes, for one piece at a fixed angle, the C-obstacles of

@@ -1,3 +1,4 @@
+# Over 400 lines: one small function per mutation, in one table: the fuzzer's vocabulary in one file.
 """Structure-aware mutations of riddle documents: the fuzzer's cases.
 
 A case starts from a valid riddle — a bundled one, or one generated backwards

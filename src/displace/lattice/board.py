@@ -1,3 +1,4 @@
+# Over 400 lines: the packed-state layout is defined and compiled in one place, so that the two cannot drift apart.
 """A sliding-block riddle compiled onto its lattice: cells, pieces as cell sets, packed states.
 
 A riddle *qualifies* (:func:`why_not` answers ``None``) when every piece that

@@ -1,3 +1,4 @@
+# Over 400 lines: the three searches over packed states share their meter, budget checks and path rebuilding.
 """Breadth-first searches over packed states: to the goal, from both ends, and over a whole cluster.
 
 * :func:`solve` — the optimal solution in a metric, or a proof that none exists.

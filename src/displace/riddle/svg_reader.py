@@ -1,3 +1,4 @@
+# Over 400 lines: one reader read top to bottom: the tree walk, roles, names, anchors and targets share each element's context.
 """Read a riddle drawn in a vector editor (Inkscape, Illustrator…) from its SVG file.
 
 :func:`read_svg` returns the riddle and every problem found; :func:`load_svg` raises

@@ -1,3 +1,4 @@
+# Over 400 lines: every route of the API in one file, as FastAPI applications are read.
 """The web application: the API under ``/api/`` and the single-page front end at ``/``.
 
 :func:`create_app` builds a FastAPI application around a :class:`~.jobs.JobRunner`

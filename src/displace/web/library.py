@@ -1,3 +1,4 @@
+# Over 400 lines: the one seam between the web layer and displace: every call in one place, by design.
 """Every call the web layer makes into the displace library, in one module.
 
 The server, its worker processes and its tests reach riddles, validation, the
