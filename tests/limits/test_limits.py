@@ -115,17 +115,29 @@ def _interrupt_after(seconds: float) -> tuple[threading.Timer, list[float]]:
     return timer, sent
 
 
+@pytest.fixture
+def pythons_ctrl_c():
+    """Python's own Ctrl-C handler for the test, as in a fresh process.
+
+    A handler left behind by a library another test started in this process
+    (Dask, uvicorn) is a caller's handler, which a solve leaves alone.
+    """
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
+
+
 @pytest.mark.parametrize(
     "make", [walled_off, slow_turns, slow_to_verify], ids=["search", "expansion", "verification"]
 )
-def test_ctrl_c_stops_within_a_second_with_the_statistics(make):
+def test_ctrl_c_stops_within_a_second_with_the_statistics(make, pythons_ctrl_c):
     riddle = make()
     timer, sent = _interrupt_after(1.0)
     sol = solve(riddle, budget=Budget(seconds=60))
     stopped = time.perf_counter()
     timer.cancel()
     assert sent, "the solve ended before Ctrl-C"
-    assert stopped - sent[0] <= 1.0 + MARGIN, stopped - sent[0]
+    assert stopped - sent[0] <= 1.0 + MARGIN, (stopped - sent[0], sol.stats)
     assert sol.status == "gave_up" and sol.stats.reason == "interrupted", sol.stats
     assert sol.stats.total_seconds is not None
     # a lone piece is planned in continuous space (no expansions); a search has some
