@@ -7,13 +7,11 @@ is held, not how fast anything is.
 
 from __future__ import annotations
 
-import _thread
 import json
 import os
 import signal
 import subprocess
 import sys
-import threading
 import time
 from pathlib import Path
 
@@ -102,46 +100,43 @@ def test_memory_limit_holds():
     assert grown <= 20 + 40, grown  # the limit, and what one expansion may add
 
 
-def _interrupt_after(seconds: float) -> tuple[threading.Timer, list[float]]:
-    """Ctrl-C in the main thread after ``seconds``; the list gets the time it was sent."""
-    sent: list[float] = []
-
-    def fire() -> None:
-        sent.append(time.perf_counter())
-        _thread.interrupt_main()
-
-    timer = threading.Timer(seconds, fire)
-    timer.start()
-    return timer, sent
-
-
-@pytest.fixture
-def pythons_ctrl_c():
-    """Python's own Ctrl-C handler for the test, as in a fresh process.
-
-    A handler left behind by a library another test started in this process
-    (Dask, uvicorn) is a caller's handler, which a solve leaves alone.
-    """
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    yield
-    signal.signal(signal.SIGINT, previous)
+#: runs in a fresh interpreter: a solve of one slow riddle, Ctrl-C after 1 s
+_CHILD = """
+import _thread, json, sys, threading, time
+sys.path.insert(0, {here!r})
+import slow_riddles
+from displace import solve
+from displace.search import Budget
+riddle = getattr(slow_riddles, {make!r})()
+sent = []
+def fire():
+    sent.append(time.perf_counter())
+    _thread.interrupt_main()
+threading.Timer(1.0, fire).start()
+sol = solve(riddle, budget=Budget(seconds=60))
+stopped = time.perf_counter()
+st = sol.stats
+print(json.dumps({{"late": stopped - sent[0] if sent else None, "status": str(sol.status),
+                  "reason": st.reason, "expanded": st.expanded, "search": st.search,
+                  "total": st.total_seconds}}))
+"""
 
 
 @pytest.mark.parametrize(
-    "make", [walled_off, slow_turns, slow_to_verify], ids=["search", "expansion", "verification"]
+    "make", ["walled_off", "slow_turns", "slow_to_verify"], ids=["search", "expansion", "verification"]
 )
-def test_ctrl_c_stops_within_a_second_with_the_statistics(make, pythons_ctrl_c):
-    riddle = make()
-    timer, sent = _interrupt_after(1.0)
-    sol = solve(riddle, budget=Budget(seconds=60))
-    stopped = time.perf_counter()
-    timer.cancel()
-    assert sent, "the solve ended before Ctrl-C"
-    assert stopped - sent[0] <= 1.0 + MARGIN, (stopped - sent[0], sol.stats)
-    assert sol.status == "gave_up" and sol.stats.reason == "interrupted", sol.stats
-    assert sol.stats.total_seconds is not None
+def test_ctrl_c_stops_within_a_second_with_the_statistics(make):
+    """In a fresh interpreter, as a user's Ctrl-C comes: nothing another test left behind."""
+    code = _CHILD.format(here=str(Path(__file__).parent), make=make)
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    assert out["late"] is not None, "the solve ended before Ctrl-C"
+    assert out["late"] <= 1.0 + MARGIN, out
+    assert out["status"] == "gave_up" and out["reason"] == "interrupted", out
+    assert out["total"] is not None
     # a lone piece is planned in continuous space (no expansions); a search has some
-    assert sol.stats.expanded > 0 or sol.stats.search.startswith("one piece"), sol.stats
+    assert out["expanded"] > 0 or out["search"].startswith("one piece"), out
 
 
 def test_ctrl_c_on_the_command_line(tmp_path):
