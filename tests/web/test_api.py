@@ -194,7 +194,8 @@ def test_unknown_jobs_are_404(client):
 
 
 def test_events_stream_progress_then_the_end(client):
-    job = client.post("/api/solve", json={"name": "puzzles/klotski"}).json()["job"]
+    # a search of some seconds (klotski's lattice search ends before its first progress report)
+    job = client.post("/api/solve", json={"name": "intro/half-discs"}).json()["job"]
     events = []
     with client.stream("GET", f"/api/jobs/{job}/events") as stream:
         assert stream.headers["content-type"].startswith("text/event-stream")
@@ -210,7 +211,8 @@ def test_events_stream_progress_then_the_end(client):
     assert kinds[-1] == "end" and kinds.count("end") == 1
     assert any(e == "progress" and d["progress"].get("expanded", 0) > 0 for e, d in events)
     end = events[-1][1]
-    assert end["state"] == "done" and len(end["solution"]["moves"]) == 90  # the known minimum
+    assert end["state"] == "done" and end["solution"]["status"] == "solved"
+    assert end["solution"]["stats"]["verified"]
 
 
 def test_cancel_stops_the_search_on_the_server(client):
