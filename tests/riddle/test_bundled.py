@@ -8,20 +8,12 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from displace.bench.thesis import THESIS_RIDDLES
 from displace.cli import app
 from displace.riddle.format import json_schema
 from displace.riddle.io import bundled_names, dumps, load, loads
 
-THESIS = [
-    "thesis/rotation",
-    "thesis/translation",
-    "thesis/obstacles-2",
-    "thesis/obstacles-4",
-    "thesis/obstacles-6",
-    "thesis/obstacles-8",
-    "thesis/obstacles-12",
-    "thesis/counterheuristic",
-]
+THESIS = list(THESIS_RIDDLES)
 ROOT = Path(__file__).resolve().parents[2]
 runner = CliRunner()
 

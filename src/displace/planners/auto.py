@@ -69,7 +69,7 @@ import time
 from dataclasses import replace
 from typing import Any
 
-from ..cspace import lattice_exhausted
+from ..cspace import lattice_exhausted, prove_unsolvable
 from ..exceptions import UnsupportedRiddleError
 from ..lattice.board import compile_board, why_not
 from ..lattice.search import solve as solve_on_lattice
@@ -351,7 +351,7 @@ class Auto(Planner):
             )
         if res.status is SearchStatus.EXHAUSTED:
             # a named obstruction says more than "searched to the end"
-            proof = one_piece.proof_of_impossibility(self.riddle) or lattice_exhausted(model)
+            proof = prove_unsolvable(self.riddle) or lattice_exhausted(model)
             return Solution(
                 riddle=self.riddle.name,
                 status=Verdict.UNSOLVABLE,

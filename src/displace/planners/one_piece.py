@@ -3,7 +3,7 @@
 Two questions are cheaper than a search and answer some riddles outright
 (:func:`first_answer`):
 
-* :func:`proof_of_impossibility` asks the provers of :mod:`displace.cspace.proofs`
+* :func:`~displace.cspace.prove_unsolvable` asks the provers of :mod:`displace.cspace.proofs`
   (a piece blocked at its start or target, a disc that cannot get through, a
   piece that cannot turn cut off from its target). Only with such a proof does
   ``auto`` answer ``unsolvable``.
@@ -26,7 +26,8 @@ Examples
 >>> sol = plan_piece_alone(r, 0, seconds=10.0)
 >>> sol.status, [str(m) for m in sol.moves][1]
 (<Verdict.SOLVED: 'solved'>, 'M rot +90')
->>> print(proof_of_impossibility(load("continuous/boxed-in-square")).kind)
+>>> from displace.cspace import prove_unsolvable
+>>> print(prove_unsolvable(load("continuous/boxed-in-square")).kind)
 disc-relaxation
 """
 
@@ -50,18 +51,12 @@ __all__ = [
     "first_answer",
     "lone_piece",
     "plan_piece_alone",
-    "proof_of_impossibility",
     "unsolvable",
     "with_paths",
 ]
 
 #: what one node of the one-piece plan is, in words (the answer's ``stats.node``)
 NODE = "one piece's free space at fixed angles, joined by turns at rotation windows"
-
-
-def proof_of_impossibility(riddle: Riddle) -> Proof | None:
-    """A sound proof that no sequence of moves solves ``riddle``, or ``None`` (which says nothing)."""
-    return prove_unsolvable(riddle)
 
 
 def unsolvable(riddle: Riddle, proof: Proof, seconds: float, planner: str = "auto") -> Solution:
@@ -158,7 +153,7 @@ def _first_answer(
 
     i = lone_piece(riddle) if plan_alone else None
     if i is None:
-        proof = proof_of_impossibility(riddle)
+        proof = prove_unsolvable(riddle)
         return (None if proof is None else unsolvable(riddle, proof, spent())), spent()
     for prover in (prove_blocked, prove_translation_only):
         proof = prover(riddle)
