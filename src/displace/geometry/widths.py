@@ -129,45 +129,30 @@ def pinches(
     vertex nearly coincides with (``-1`` when the nearest point is inside the edge).
     The next-but-one edges of a vertex, whose nearest point is the vertex between
     them, are left to a short-edge rule (unless ``beside``).  Each pair of places
-    is reported once.  Candidates are the vertices within an edge's box, found by
-    sorting the vertices along x and along y (per edge, whichever axis holds fewer),
-    then measured in chunks of bounded memory.
+    is reported once.  Candidates are the vertices within an edge's box (grown by
+    ``gap``), found in a box tree of the edges, then measured in chunks of bounded
+    memory.
 
     >>> pinches([(0, 0), (4, 0), (4, 1), (2, 1e-6), (0, 1)], gap=1e-3)   # a needle down to y = 0
     [(3, 0, 1e-06, -1)]
     """
+    import shapely
+
     p = as_points(points)
     n = len(p)
     if n < 4:
         return []
     q = np.concatenate([p[1:], p[:1]])
-    # per edge, the vertices within its box (grown by gap) along x, or along y, whichever are fewer
-    windows = []
-    for axis in (0, 1):
-        order = np.argsort(p[:, axis], kind="stable")
-        coords = p[order, axis]
-        lo = np.searchsorted(coords, np.minimum(p[:, axis], q[:, axis]) - gap, side="left")
-        hi = np.searchsorted(coords, np.maximum(p[:, axis], q[:, axis]) + gap, side="right")
-        windows.append((order, lo, hi - lo))
-    use_y = windows[1][2] < windows[0][2]
-    edges_all, verts_all = [], []
-    for axis, chosen in ((0, ~use_y), (1, use_y)):
-        order, lo, counts = windows[axis]
-        counts = np.where(chosen, counts, 0)
-        edges_all.append(np.repeat(np.arange(n), counts))
-        offsets = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
-        verts_all.append(order[np.repeat(lo, counts) + offsets])
-    edges_all, verts_all = np.concatenate(edges_all), np.concatenate(verts_all)
+    lo, hi = np.minimum(p, q) - gap, np.maximum(p, q) + gap
+    tree = shapely.STRtree(shapely.box(lo[:, 0], lo[:, 1], hi[:, 0], hi[:, 1]))
     found: list[tuple[float, int, int, int]] = []
-    for start in range(0, len(edges_all), _PAIRS_PER_CHUNK):
-        edge = edges_all[start : start + _PAIRS_PER_CHUNK]
-        vert = verts_all[start : start + _PAIRS_PER_CHUNK]
+    step = max(1, _PAIRS_PER_CHUNK // n)  # at most n pairs per vertex: memory stays bounded
+    for start in range(0, n, step):
+        vert, edge = tree.query(shapely.points(p[start : start + step]))
+        vert = vert + start
         keep = (edge != vert) & ((edge + 1) % n != vert)
+        edge, vert = edge[keep], vert[keep]
         a, b, v = p[edge], q[edge], p[vert]
-        keep &= (v[:, 1] >= np.minimum(a[:, 1], b[:, 1]) - gap) & (
-            v[:, 1] <= np.maximum(a[:, 1], b[:, 1]) + gap
-        )
-        edge, vert, a, b, v = edge[keep], vert[keep], a[keep], b[keep], v[keep]
         d = b - a
         dd = (d * d).sum(axis=1)
         t = np.clip(((v - a) * d).sum(axis=1) / np.where(dd > 0, dd, 1.0), 0.0, 1.0)

@@ -148,7 +148,7 @@ def riddle_from_document(doc: RiddleDocument) -> Riddle:
     """The immutable :class:`Riddle` for a validated document."""
     pieces = []
     for p in doc.pieces:
-        polygon = tuple((float(x), float(y)) for x, y in p.polygon)
+        polygon = tuple(p.polygon)  # pairs of floats already (format.Point)
         anchor = p.anchor if p.anchor is not None else centroid(polygon)
         pieces.append(
             Piece(
@@ -163,10 +163,8 @@ def riddle_from_document(doc: RiddleDocument) -> Riddle:
     return Riddle(
         name=doc.name,
         description=doc.description,
-        border=tuple((float(x), float(y)) for x, y in doc.border),
-        walls=tuple(
-            Wall(w.id, tuple((float(x), float(y)) for x, y in w.polygon)) for w in doc.walls
-        ),
+        border=tuple(doc.border),
+        walls=tuple(Wall(w.id, tuple(w.polygon)) for w in doc.walls),
         pieces=tuple(pieces),
         targets=tuple(
             Target(t.piece, (float(t.anchor[0]), float(t.anchor[1])), t.angle) for t in doc.targets
