@@ -58,3 +58,17 @@ def test_an_illegal_prefix_is_named():
 def test_metrics_other_than_moves_need_a_lattice():
     with pytest.raises(UnsupportedRiddleError, match="lattice"):
         hint("thesis/obstacles-2", metric="steps")
+
+
+def test_a_hint_from_poses_is_the_hint_after_the_moves_that_reach_them():
+    riddle = rush_hour_riddle(BOARD)
+    first = hint(riddle)
+    after = hint(riddle, after=first.moves)
+    state = verify_moves(riddle, first.moves, require_solved=False).final_state
+    assert hint(riddle, state=state) == after
+
+
+def test_no_hint_for_a_riddle_proven_impossible_names_the_proof():
+    h = hint("continuous/boxed-in-square")
+    assert not h.found and h.solvable is False and h.proof is not None
+    assert h.to_document()["proof"]["kind"] == h.proof.kind

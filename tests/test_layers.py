@@ -33,7 +33,7 @@ LAYERS = {
     "generate": 7,
     "cleanup": 7,
     "rating": 7.5,  # how hard a riddle is (lattice, auto, cleanup)
-    "hints": 7.5,  # the next move (lattice, auto, verifier)
+    "hints": 8,  # the next move (lattice, the verified solve)
     "bench": 8,
     "catalogue": 8,  # riddles in SQLite, rated (rating) and solved
     "solving": 8,  # the verifier in the loop: what the front door's solve runs
@@ -57,6 +57,7 @@ SAME_FLOOR: dict[tuple[str, str], str] = {
     ("generate", "cleanup"): "a generated polygon riddle is kept by the length of its cleaned-up answer",
     ("__init__", "solving"): "the front door's solve is solving.verified_solve, which needs "
     "cleanup (layer 7) below it",
+    ("hints", "solving"): "a hint off the lattice is the first move of a verified solve",
 }
 
 #: numpy calls that compute geometry (edges, angles, lengths, cross products)

@@ -2,13 +2,14 @@
 
 :func:`hint` replays the moves already made (the verifier checks each one),
 then solves from the position they reach: on a sliding-block riddle with the
-lattice engine (optimal in the chosen metric), otherwise with ``auto`` (the
-best found).  It answers the next move — for the ``path`` metric the straight
+lattice engine (optimal in the chosen metric), otherwise with the verified
+solve of :mod:`displace.solving` (``auto``'s best found, replayed by the verifier).  It answers the next move — for the ``path`` metric the straight
 slides of one piece's walk — and how many moves remain after it.  Following the
 hints from the start of a lattice riddle reaches the target in the optimal
 number of moves (``tests/test_hints.py`` walks whole solutions).
 
-A plain function of values, for the command line and the web page alike.
+A plain function of values, for the command line and the web page alike (the
+page passes the poses its player has reached as ``state``).
 
 Examples
 --------
@@ -24,18 +25,23 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
-from .exceptions import IllegalMoveError
+from .cspace.proofs import lattice_exhausted
+from .exceptions import IllegalMoveError, UnsupportedRiddleError
 from .lattice.board import compile_board, why_not
 from .lattice.search import solve as solve_on_lattice
 from .motion.moves import Move
+from .motion.sliding_blocks import LATTICE_MODEL
+from .motion.solution import Proof
 from .riddle.io import load
 from .riddle.pose import Pose
-from .riddle.riddle import Piece, Riddle
+from .riddle.riddle import Riddle
 from .search import Budget
+from .solving import verified_solve
 from .verifier import verify_moves
 
-__all__ = ["Hint", "hint", "riddle_from"]
+__all__ = ["Hint", "hint"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -44,9 +50,9 @@ class Hint:
 
     ``moves`` is empty when the position is already solved or no solution was
     found (then ``found`` is False and ``solvable`` says whether that is proven:
-    ``False``, or unknown: ``None``).  ``remaining`` counts the moves after the
-    hinted one in ``metric``; ``optimal`` says whether that count is proven
-    minimal.
+    ``False`` with its ``proof``, or unknown: ``None`` with the ``reason`` the
+    search stopped).  ``remaining`` counts the moves after the hinted one in
+    ``metric``; ``optimal`` says whether that count is proven minimal.
     """
 
     moves: tuple[Move, ...]
@@ -56,6 +62,8 @@ class Hint:
     found: bool
     solvable: bool | None
     solved: bool  # the position is already solved
+    proof: Proof | None = None
+    reason: str = ""
 
     def to_document(self) -> dict[str, object]:
         return {
@@ -66,62 +74,66 @@ class Hint:
             "found": self.found,
             "solvable": self.solvable,
             "solved": self.solved,
+            "proof": None if self.proof is None else self.proof.to_document(),
+            "reason": self.reason,
         }
-
-
-def riddle_from(riddle: Riddle, state: Sequence[Pose]) -> Riddle:
-    """``riddle`` with its pieces standing in ``state`` as the start (targets unchanged)."""
-    from dataclasses import replace
-
-    pieces = [
-        Piece(p.id, p.role, tuple(p.polygon_at(pose)), (pose.x, pose.y), pose.angle, p.moves)
-        for p, pose in zip(riddle.pieces, state, strict=True)
-    ]
-    return replace(riddle, pieces=tuple(pieces))
 
 
 def hint(
     riddle: Riddle | str | Path,
     *,
     after: Sequence[Move | str] = (),
+    state: Sequence[Pose] | None = None,
     metric: str = "moves",
+    planner: str = "auto",
     budget: Budget | None = None,
+    cancel: Any = None,
 ) -> Hint:
     """The next move of ``riddle`` after the moves ``after`` (default: from the start).
 
-    Raises :class:`~displace.exceptions.IllegalMoveError` naming the first move of
-    ``after`` that is not legal (the verifier's words), and ``UnsupportedRiddleError``
-    for ``metric`` ``path`` or ``steps`` on a riddle that is not a sliding-block one.
+    ``state`` instead of ``after``: the next move from those poses (one per piece,
+    in the riddle's order), wherever they came from.  Off the lattice the hint is
+    the first move of ``planner``'s verified answer; ``cancel`` stops the search as
+    in :func:`displace.solve`.  Raises :class:`~displace.exceptions.IllegalMoveError`
+    naming the first move of ``after`` that is not legal (the verifier's words), and
+    ``UnsupportedRiddleError`` for ``metric`` ``path`` or ``steps`` on a riddle
+    that is not a sliding-block one.
     """
     if not isinstance(riddle, Riddle):
         riddle = load(riddle)
-    done = [m if isinstance(m, Move) else Move.parse(m) for m in after]
-    report = verify_moves(riddle, done, require_solved=False)
-    if not report:
-        raise IllegalMoveError("; ".join(report.problems))
-    state = report.final_state
+    if state is None:
+        done = [m if isinstance(m, Move) else Move.parse(m) for m in after]
+        report = verify_moves(riddle, done, require_solved=False)
+        if not report:
+            raise IllegalMoveError("; ".join(report.problems))
+        state = report.final_state
+    state = tuple(state)
     if riddle.is_solved(state):
         return Hint((), 0, True, metric, True, True, True)
     if why_not(riddle) is None:
         board = compile_board(riddle)
-        res = solve_on_lattice(board, metric=metric, start=state, budget=budget)
+        res = solve_on_lattice(board, metric=metric, start=state, budget=budget, cancel=cancel)
         if res:
             assert res.cost is not None
             first = _first_move(board, res, metric)
             return Hint(first, res.cost - 1, True, metric, True, True, False)
         if res.proof is not None:
-            return Hint((), None, True, metric, False, False, False)
-        return Hint((), None, False, metric, False, None, False)
-    from .exceptions import UnsupportedRiddleError
-    from .planners.auto import Auto
-
+            proof = lattice_exhausted(LATTICE_MODEL.describe(riddle.rotation_step))
+            return Hint((), None, True, metric, False, False, False, proof)
+        return Hint((), None, False, metric, False, None, False, reason=str(res.stats.reason))
     if metric != "moves":
         raise UnsupportedRiddleError(
             f"metric {metric!r} needs a sliding-block riddle on a lattice ({why_not(riddle)})"
         )
-    sol = Auto(riddle_from(riddle, state)).solve(budget=budget or Budget(seconds=60))
+    budget = budget or Budget(seconds=60)
+    sol = verified_solve(riddle.starting_at(state), planner=planner, budget=budget, cancel=cancel)
+    stats = sol.stats
     if not sol:
-        return Hint((), None, False, metric, False, False if sol.status == "unsolvable" else None, False)
+        if sol.status == "unsolvable":
+            proof = None if stats is None else stats.proof
+            return Hint((), None, False, metric, False, False, False, proof)
+        reason = "" if stats is None else stats.reason
+        return Hint((), None, False, metric, False, None, False, reason=reason)
     return Hint((sol.moves[0],), len(sol.moves) - 1, sol.optimal, metric, True, True, False)
 
 

@@ -448,3 +448,9 @@ def test_internal_errors_are_json_without_a_stack_trace(monkeypatch):
         r = c.get("/api/options")
     assert r.status_code == 500
     assert r.json() == {"message": "internal error (RuntimeError)"}
+
+
+def test_no_hint_where_the_riddle_is_proven_impossible(client):
+    h = client.post("/api/hint", json={"name": "continuous/target-in-wall"}).json()
+    assert h["status"] == "unsolvable" and h["move"] is None
+    assert h["proof"]["kind"] == "blocked-target"

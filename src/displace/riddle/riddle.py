@@ -15,7 +15,8 @@ Pose(x=2.5, y=5.0, angle=0.0)
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import Literal
 
@@ -122,6 +123,19 @@ class Riddle:
     def start_state(self) -> tuple[Pose, ...]:
         """The start pose of every piece, in the order of :attr:`pieces`."""
         return tuple(p.start_pose for p in self.pieces)
+
+    def starting_at(self, state: Sequence[Pose]) -> Riddle:
+        """The same riddle with every piece starting at its pose in ``state`` (targets unchanged).
+
+        A pose keeps its meaning: the piece's anchor moves to ``(x, y)`` and its
+        start angle becomes the pose's angle, so moves found from there apply
+        unchanged (a hint from the middle of a solution).
+        """
+        pieces = tuple(
+            Piece(p.id, p.role, tuple(p.polygon_at(pose)), (pose.x, pose.y), pose.angle, p.moves)
+            for p, pose in zip(self.pieces, state, strict=True)
+        )
+        return replace(self, pieces=pieces)
 
     @cached_property
     def bounds(self) -> tuple[float, float, float, float]:

@@ -38,7 +38,6 @@ from .. import (
     Pose,
     Riddle,
     Solution,
-    SolutionStats,
     Verdict,
     __version__,
     bundled_names,
@@ -69,7 +68,6 @@ __all__ = [
     "problem_json",
     "render_gif",
     "render_svg",
-    "riddle_at",
     "riddle_json",
     "solution_of",
     "solve_document",
@@ -190,7 +188,7 @@ def check_state(
             ]
         poses.append(Pose(float(p[0]), float(p[1]), float(p[2]) if len(p) == 3 else 0.0))
     state = tuple(poses)
-    _, problems = check_document(document_of(riddle_at(riddle, state)))
+    _, problems = check_document(document_of(riddle.starting_at(state)))
     errors = [
         Problem("error", _state_path(pr.path), pr.message)
         for pr in problems
@@ -204,21 +202,6 @@ def _state_path(path: str) -> str:
     if path.startswith("pieces["):
         return "state[" + path[len("pieces[") :].split("]")[0] + "]"
     return "state"
-
-
-def riddle_at(riddle: Riddle, state: Sequence[Pose]) -> Riddle:
-    """The same riddle with every piece starting at its pose in ``state``.
-
-    A pose keeps its meaning: the piece's anchor moves to ``(x, y)`` and its start
-    angle becomes the pose's angle, so moves found from here apply unchanged.
-    """
-    from dataclasses import replace
-
-    pieces = tuple(
-        Piece(p.id, p.role, tuple(p.polygon_at(pose)), (pose.x, pose.y), pose.angle, p.moves)
-        for p, pose in zip(riddle.pieces, state, strict=True)
-    )
-    return replace(riddle, pieces=pieces)
 
 
 def piece_travel(
@@ -323,37 +306,35 @@ def hint(
     memory_mb: float | None = None,
     cancel: Any = None,
 ) -> dict[str, Any]:
-    """The next move from ``state`` and how many moves remain, from a real (budgeted) solve.
+    """The next move from ``state`` and how many moves remain (:func:`displace.hints.hint`).
 
-    The riddle is solved again from ``state`` (its pieces placed there) and the
-    first move of that solution is the hint.  Returns ``{"status", "move", "text",
-    "remaining", "optimal", "reason", "solution"}``: ``move`` is that first move as
-    the solution file writes it (``None`` when the targets already hold or no
-    solution was found; ``reason`` then says why the search stopped).  This is the
-    web's one call for a hint: a dedicated hint function of the library takes its
-    place here.
+    Returns ``{"status", "move", "text", "remaining", "optimal", "reason",
+    "proof"}``: ``status`` is the verdict from ``state`` (``solved`` when a next
+    move is known or the targets already hold); ``move`` is the next move as the
+    solution file writes it, with the pose it reaches (``None`` when the targets
+    already hold or no move was found: then ``proof`` names why the riddle cannot
+    be solved from here, or ``reason`` why the search stopped).
 
     >>> r, _ = check_riddle(bundled_document("thesis/translation"))
     >>> h = hint(r, r.start_state())
     >>> h["status"], h["remaining"] >= 1, h["move"]["piece"] in ("M", "O")
     ('solved', True, True)
     """
-    placed = riddle_at(riddle, state)
-    if placed.is_solved(tuple(state)):
-        return {"status": Verdict.SOLVED.value, "move": None, "text": "", "remaining": 0,
-                "optimal": True, "reason": "", "solution": None}  # fmt: skip
-    sol = _solve(placed, planner=planner, seconds=seconds, memory_mb=memory_mb, cancel=cancel)
-    doc = _document(sol)
-    solved = sol.status is Verdict.SOLVED and bool(sol.moves)
-    stats = sol.stats or SolutionStats()
+    from ..hints import hint as next_move
+
+    budget = Budget(seconds=seconds, memory_mb=memory_mb)
+    h = next_move(riddle, state=state, planner=planner, budget=budget, cancel=cancel)
+    start = riddle.starting_at(state)
+    moves = Solution.from_moves(start, h.moves[:1], status=Verdict.SOLVED).to_document()["moves"]
+    status = Verdict.SOLVED if h.found else Verdict.UNSOLVABLE if h.solvable is False else Verdict.GAVE_UP
     return {
-        "status": sol.status.value,
-        "move": doc["moves"][0] if solved else None,
-        "text": str(sol.moves[0]) if solved else "",
-        "remaining": len(sol.moves) if solved else None,
-        "optimal": sol.optimal,
-        "reason": stats.reason,
-        "solution": doc,
+        "status": status.value,
+        "move": moves[0] if moves else None,
+        "text": str(h.moves[0]) if h.moves else "",
+        "remaining": h.remaining,
+        "optimal": h.optimal,
+        "reason": h.reason,
+        "proof": None if h.proof is None else h.proof.to_document(),
     }
 
 

@@ -293,9 +293,9 @@ export function initPlay() {
         message("Every target already holds.");
       } else {
         const why = h.status === "unsolvable"
-          ? "explored every state of its move model from here without reaching the targets (that proves nothing about the riddle)"
-          : `gave up from here (${h.reason || "stopped"})`;
-        message(`No hint: the solver ${why}. Undo a move or reset.`, "error");
+          ? `The riddle cannot be solved from here: ${h.proof ? `${h.proof.kind}: ${h.proof.detail}` : "proven"}.`
+          : `The solver gave up from here (${h.reason || "stopped"}); that does not prove it impossible.`;
+        message(`No hint. ${why} Undo a move or reset.`, "error");
       }
     } catch (e) {
       message(e.message, "error");
