@@ -50,3 +50,11 @@ def test_a_run_stops_when_asked_and_writes_its_findings(tmp_path):
     summary = run(5, seed=SEED, out=tmp_path, solve_seconds=0.3, render=False, stop=stop)
     assert summary.cases == 2 and summary.defects == 0 and not summary.findings
     assert summary.cpu_seconds > 0 and "2 cases" in str(summary)
+
+
+def test_a_run_on_two_processes_counts_their_processor_time(tmp_path):
+    from displace.fuzz.run import run
+
+    summary = run(4, seed=SEED, jobs=2, out=tmp_path, solve_seconds=0.3, render=False)
+    assert summary.cases == 4 and summary.defects == 0
+    assert summary.cpu_seconds > 0.01  # the workers' time, not the idle parent's

@@ -38,7 +38,7 @@ import threading
 import time
 from collections import Counter
 from collections.abc import Callable, Iterator
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -71,6 +71,7 @@ class Outcome:
     reason: str
     seconds: float
     defects: tuple[str, ...] = ()
+    processor_seconds: float = 0.0  # the case's own processor time, in whichever process ran it
 
 
 @dataclass
@@ -79,7 +80,8 @@ class Summary:
 
     cases: int = 0
     seconds: float = 0.0
-    #: processor time of this process (the share of a loaded machine the run got)
+    #: processor time of the cases, summed over the processes that ran them (the share of
+    #: a loaded machine the run got)
     cpu_seconds: float = 0.0
     statuses: Counter = field(default_factory=Counter)
     defects: int = 0
@@ -97,6 +99,7 @@ class Summary:
         self.cases += 1
         self.statuses[outcome.status] += 1
         self.defects += bool(outcome.defects)
+        self.cpu_seconds += outcome.processor_seconds
 
     def __str__(self) -> str:
         s = self.statuses
@@ -296,13 +299,14 @@ def checked(case: Case, solve_seconds: float, solve_nodes: int | None, render: b
     if old is not None:
         signal.alarm(math.ceil(CASE_TIMEOUT + solve_seconds))
     try:
-        return check_case(
+        outcome = check_case(
             case, solve_seconds=solve_seconds, solve_nodes=solve_nodes, render=render
         )
+        return replace(outcome, processor_seconds=time.process_time() - cpu0)
     except CaseTimeout:
         took, cpu = time.perf_counter() - t0, time.process_time() - cpu0
         why = f"hung: {cpu:.0f} s of processor time ({took:.0f} s of wall time)"
-        return Outcome(case.name, False, "crashed", "", took, (why,))
+        return Outcome(case.name, False, "crashed", "", took, (why,), cpu)
     finally:
         if old is not None:
             signal.alarm(0)
@@ -340,7 +344,7 @@ def run(
     out = Path(out)
     bug_dir = str(out / "bug-reports")
     summary = Summary()
-    t0, cpu0 = time.perf_counter(), time.process_time()
+    t0 = time.perf_counter()
     jobs_list = [(seed, i, solve_seconds, solve_nodes, render) for i in range(start, start + n)]
 
     def outcomes() -> Iterator[tuple[Case, Outcome]]:
@@ -379,11 +383,9 @@ def run(
                     )
                 summary.findings.append(str(write_finding(out, case, outcome, shrunk)))
             summary.seconds = time.perf_counter() - t0
-            summary.cpu_seconds = time.process_time() - cpu0
             if progress is not None and summary.cases % every == 0:
                 progress(summary)
     except KeyboardInterrupt:
         pass  # a long run stopped by hand: the summary so far
     summary.seconds = time.perf_counter() - t0
-    summary.cpu_seconds = time.process_time() - cpu0
     return summary
