@@ -55,7 +55,8 @@ def test_riddles_list_and_document(client):
     names = [r["name"] for r in listed]
     assert "thesis/obstacles-8" in names and names == sorted(names)
     entry = next(r for r in listed if r["name"] == "thesis/obstacles-8")
-    assert set(entry) == {"name", "pieces", "walls", "description"} and entry["pieces"] == 9
+    assert {"name", "pieces", "walls", "description"} <= set(entry) and entry["pieces"] == 9
+    assert entry["moves"] is None  # a bundled riddle's (only the catalogue's are rated)
     doc = client.get("/api/riddles/thesis/obstacles-8").json()
     assert doc["format"] == "displace-riddle/1" and doc["name"] == "obstacles-8"
 
@@ -454,3 +455,22 @@ def test_no_hint_where_the_riddle_is_proven_impossible(client):
     h = client.post("/api/hint", json={"name": "continuous/target-in-wall"}).json()
     assert h["status"] == "unsolvable" and h["move"] is None
     assert h["proof"]["kind"] == "blocked-target"
+
+
+# ---------------------------------------------------------------- the catalogue
+def test_the_catalogue_is_offered_beside_the_bundled_riddles(tmp_path):
+    from displace.catalogue import Catalogue
+
+    db = tmp_path / "catalogue.sqlite"
+    with Catalogue(db) as cat:
+        cat.add("thesis/translation", family="thesis")
+    with TestClient(create_app(workers=1, db=db)) as c:
+        listed = {r["name"]: r for r in c.get("/api/riddles").json()}
+        mine = listed["catalogue/translation"]
+        assert mine["family"] == "thesis" and mine["moves"] >= 1 and mine["score"] is not None
+        assert "thesis/obstacles-8" in listed  # the bundled riddles stay
+        doc = c.get("/api/riddles/catalogue/translation").json()
+        assert doc["format"] == "displace-riddle/1" and len(doc["pieces"]) == mine["pieces"]
+        h = c.post("/api/hint", json={"name": "catalogue/translation"}).json()
+        assert h["status"] == "solved" and h["move"] is not None
+        assert c.get("/api/riddles/catalogue/nothing-here").status_code == 404

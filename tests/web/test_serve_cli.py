@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import sys
 
+import pytest
+
 from displace.cli import main
 
 
@@ -22,7 +24,15 @@ def test_serve_passes_its_options(monkeypatch, capsys, tmp_path):
     assert seen == {"host": "127.0.0.2", "port": 8123, "workers": 3, "db": db}
     err = capsys.readouterr().err
     assert "http://127.0.0.2:8123/" in err
-    assert "lists the bundled riddles" in err  # --db is accepted and said to be unused for now
+
+
+def test_serve_refuses_a_file_that_is_not_a_catalogue(capsys, tmp_path):
+    pytest.importorskip("fastapi")
+    foreign = tmp_path / "notes.sqlite"
+    foreign.write_text("not a database at all, but a long enough text " * 40)
+    assert main(["serve", "--db", str(foreign)]) == 2
+    assert "not a displace catalogue" in capsys.readouterr().err
+    assert foreign.read_text().startswith("not a database")  # left as it was
 
 
 def test_serve_without_the_web_extra(monkeypatch, capsys):

@@ -19,8 +19,8 @@ def serve(
     db: Annotated[
         Path | None,
         typer.Option(
-            help="A riddle catalogue file (accepted, not read yet: this version's page "
-            "lists the bundled riddles)."
+            help="A riddle catalogue (displace catalogue) whose riddles the page offers "
+            "beside the bundled ones, as catalogue/NAME."
         ),
     ] = None,
     workers: Annotated[
@@ -28,17 +28,15 @@ def serve(
     ] = 1,
 ) -> None:
     """Serve the web page and its API at /api/ (OpenAPI docs at /docs). Needs the web extra."""
+    from ..catalogue import CatalogueError
     from ..web.serve import WebNotAvailable
     from ..web.serve import serve as run
 
     err = console(stderr=True)
-    if db is not None:
-        err.print(f"--db {db}: the catalogue is not part of this version yet; "
-                  "the page lists the bundled riddles", markup=False)  # fmt: skip
     err.print(f"displace: http://{host}:{port}/ ({workers} worker{'s' if workers > 1 else ''}; "
               "Ctrl-C stops)", markup=False)  # fmt: skip
     try:
         run(host, port, workers=workers, db=db)
-    except WebNotAvailable as exc:
+    except (WebNotAvailable, CatalogueError) as exc:
         err.print(str(exc), style="red", markup=False)
         raise typer.Exit(2) from None

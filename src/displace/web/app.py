@@ -55,14 +55,14 @@ log = logging.getLogger("displace.web")
 
 @dataclass(frozen=True)
 class ServerSettings:
-    """How one server runs: its workers, queue, limits and (later) catalogue file."""
+    """How one server runs: its workers, queue, limits and the catalogue file it offers."""
 
     workers: int = 1
     max_queue: int = 16
     keep_seconds: float = 600.0
     grace: float = 10.0
     limits: ServerLimits = field(default_factory=ServerLimits)
-    db: Path | None = None  # the riddle catalogue, once it exists; the bundled riddles until then
+    db: Path | None = None  # a riddle catalogue offered beside the bundled riddles
 
 
 class ApiError(Exception):
@@ -90,6 +90,8 @@ def create_app(settings: ServerSettings | None = None, **overrides: Any) -> Fast
 
     settings = replace(settings or ServerSettings(), **overrides)
     limits = settings.limits
+    if settings.db is not None:
+        library.check_catalogue(settings.db)  # a foreign or corrupt file is refused before serving
     runner = JobRunner(
         settings.workers, max_queue=settings.max_queue,
         keep_seconds=settings.keep_seconds, grace=settings.grace,
@@ -117,15 +119,24 @@ def create_app(settings: ServerSettings | None = None, **overrides: Any) -> Fast
     # ------------------------------------------------------------ riddles
     @app.get("/api/riddles", response_model=list[RiddleSummary], tags=["riddles"])
     def list_riddles() -> list[dict[str, Any]]:
-        """The riddles this server offers: the bundled library (the catalogue, once it lands)."""
-        return library.bundled_riddles()
+        """The riddles this server offers: the bundled library, then its catalogue's (``catalogue/NAME``)."""
+        offered = library.bundled_riddles()
+        if settings.db is not None:
+            offered += library.catalogue_riddles(settings.db)
+        return offered
 
     @app.get("/api/riddles/{name:path}", tags=["riddles"])
     def get_riddle(name: str) -> dict[str, Any]:
         """One riddle's ``displace-riddle/1`` document; names hold slashes (``thesis/obstacles-8``)."""
-        doc = library.bundled_document(name)
+        doc = _document(name)
         if doc is None:
             raise ApiError(404, f"no riddle named {name!r} (GET /api/riddles lists them)")
+        return doc
+
+    def _document(name: str) -> dict[str, Any] | None:
+        doc = library.bundled_document(name)
+        if doc is None and settings.db is not None:
+            doc = library.catalogue_document(settings.db, name)
         return doc
 
     @app.get("/api/options", tags=["riddles"])
@@ -314,13 +325,16 @@ def create_app(settings: ServerSettings | None = None, **overrides: Any) -> Fast
     # ------------------------------------------------------------ helpers
     def _resolve(body: RiddleRef) -> Any:
         if (body.riddle is None) == (body.name is None):
-            raise ApiError(422, 'give either "riddle" (a document) or "name" (a bundled riddle)',
+            raise ApiError(422, 'give either "riddle" (a document) or "name" (an offered riddle)',
                            [_problem("riddle", "give exactly one of riddle and name")])  # fmt: skip
         if body.name is not None:
-            bundled = library.bundled_riddle(body.name)
-            if bundled is None:
+            offered = library.bundled_riddle(body.name)
+            if offered is None and settings.db is not None:
+                doc = library.catalogue_document(settings.db, body.name)
+                offered = None if doc is None else library.check_riddle(doc)[0]
+            if offered is None:
                 raise ApiError(404, f"no riddle named {body.name!r} (GET /api/riddles lists them)")
-            return bundled
+            return offered
         riddle, problems = library.check_riddle(body.riddle)
         if riddle is None:
             errors = [library.problem_json(p) for p in problems if p.severity == "error"]

@@ -27,6 +27,7 @@ import math
 import os
 import tempfile
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 from .. import (
@@ -52,10 +53,14 @@ from ..riddle.problems import Problem, json_path
 from ..riddle.validation import check_document
 
 __all__ = [
+    "CATALOGUE_PREFIX",
     "FORMAT_LIMITS",
     "bundled_document",
     "bundled_riddle",
     "bundled_riddles",
+    "catalogue_document",
+    "catalogue_riddles",
+    "check_catalogue",
     "check_riddle",
     "check_state",
     "hint",
@@ -97,6 +102,47 @@ def bundled_riddles() -> list[dict[str, Any]]:
         for name in bundled_names()
         if (r := bundled_riddle(name)) is not None
     ]
+
+
+CATALOGUE_PREFIX = "catalogue/"
+"""Riddles of the server's catalogue are offered as ``catalogue/NAME`` (apart from the bundled)."""
+
+
+def check_catalogue(db: Path) -> None:
+    """Open the catalogue ``db`` once (created if missing): :class:`~displace.catalogue.CatalogueError` if it is not one."""
+    from ..catalogue import Catalogue
+
+    Catalogue(db).close()
+
+
+def catalogue_riddles(db: Path) -> list[dict[str, Any]]:
+    """The summaries of every riddle in the catalogue ``db``, by difficulty, with their moves and score."""
+    from ..catalogue import Catalogue
+
+    with Catalogue(db) as cat:
+        entries = cat.entries(order="difficulty")
+    out = []
+    for e in entries:
+        doc = json.loads(e.document)
+        out.append({
+            "name": CATALOGUE_PREFIX + e.name, "pieces": len(doc.get("pieces", ())),
+            "walls": len(doc.get("walls", ())), "description": doc.get("description", ""),
+            "family": e.family, "moves": e.moves, "score": e.score,
+        })  # fmt: skip
+    return out
+
+
+def catalogue_document(db: Path, name: str) -> dict[str, Any] | None:
+    """The document of the catalogue's riddle offered as ``name`` (``catalogue/NAME``), or ``None``."""
+    from ..catalogue import Catalogue, CatalogueError
+
+    if not name.startswith(CATALOGUE_PREFIX):
+        return None
+    with Catalogue(db) as cat:
+        try:
+            return json.loads(cat.get(name.removeprefix(CATALOGUE_PREFIX)).document)
+        except CatalogueError:
+            return None
 
 
 @functools.cache

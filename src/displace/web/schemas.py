@@ -38,7 +38,7 @@ class _Body(BaseModel):
 
 
 class RiddleRef(_Body):
-    """A riddle document, or the name of a bundled riddle (exactly one of the two)."""
+    """A riddle document, or the name of an offered riddle (exactly one of the two)."""
 
     riddle: RiddleDoc | None = Field(
         default=None, description="A displace-riddle/1 document (docs/riddle.schema.json)."
@@ -46,7 +46,7 @@ class RiddleRef(_Body):
     name: str | None = Field(
         default=None,
         max_length=200,
-        description="A bundled riddle's name, e.g. thesis/obstacles-8.",
+        description="An offered riddle's name (GET /api/riddles), e.g. thesis/obstacles-8.",
     )
 
 
@@ -128,3 +128,8 @@ class RiddleSummary(BaseModel):
     pieces: int
     walls: int
     description: str
+    family: str | None = Field(default=None, description="A catalogue riddle's family.")
+    moves: int | None = Field(
+        default=None, description="A catalogue riddle's best verified number of moves."
+    )
+    score: int | None = Field(default=None, description="A catalogue riddle's difficulty, 0–100.")

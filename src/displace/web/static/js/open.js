@@ -1,4 +1,4 @@
-// Open: the bundled riddles, a file, or a pasted document.
+// Open: the bundled riddles (and the server's catalogue), a file, or a pasted document.
 
 import { getJSON, postJSON } from "./api.js";
 import { app, showProblems, toast } from "./app.js";
@@ -42,7 +42,8 @@ export function initOpen() {
       if (q && !(r.name + " " + r.description).toLowerCase().includes(q)) continue;
       const tr = document.createElement("tr");
       tr.dataset.name = r.name;
-      const first = firstSentence(r.description);
+      const rated = r.moves != null ? ` (${r.moves} moves${r.score != null ? `, difficulty ${r.score}` : ""})` : "";
+      const first = firstSentence(r.description) + rated;
       for (const v of [r.name, r.pieces, r.walls, first]) {
         const td = document.createElement("td");
         td.textContent = v;
