@@ -32,6 +32,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 from displace.bench.machine import machine_info
+from displace.bench.reference import RUSH_HOUR_SAMPLE, shared_path
 from displace.lattice import compile_board, parse_line, rush_hour_riddle, solve, tile_riddle
 from displace.planners.auto import Auto
 from displace.riddle.io import load as load_riddle
@@ -104,14 +105,6 @@ def rush_hour_sample(path: Path, limit: int | None) -> dict:
     }
 
 
-def _sample() -> Path | None:
-    rel = Path("shared", "data", "rush-hour", "rush-hour-sample.txt")
-    for folder in Path(__file__).resolve().parents:
-        if (folder / rel).is_file():
-            return folder / rel
-    return None
-
-
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=5, help="runs of the engine per case")
@@ -156,7 +149,7 @@ def main(argv: list[str] | None = None) -> int:
     lines += [
         "  ".join(str(r[c]).ljust(w) for c, w in zip(cols, widths, strict=True)) for r in rows
     ]
-    sample = _sample()
+    sample = shared_path(*RUSH_HOUR_SAMPLE)
     rush = None
     if sample is not None:
         rush = rush_hour_sample(sample, args.positions)

@@ -2,17 +2,9 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import pytest
-
 from displace.lattice import compile_board, parse_line, rush_hour_riddle
 from displace.lattice.tiles import tile_riddle
 from displace.rating import rate, score
-
-SAMPLE = Path(__file__).resolve().parents[2] / "shared" / "data" / "rush-hour" / "rush-hour-sample.txt"
-if not SAMPLE.exists():  # the worktree or a clone beside the shared data
-    SAMPLE = Path("/work/shared/data/rush-hour/rush-hour-sample.txt")
 
 
 def test_klotski_in_all_three_metrics():
@@ -55,9 +47,8 @@ def _spearman(xs, ys):
     return cov / var
 
 
-@pytest.mark.skipif(not SAMPLE.exists(), reason="the Rush Hour sample is not here")
-def test_rush_hour_sample_counts_and_the_score_orders_the_boards():
-    lines = [ln for ln in SAMPLE.read_text().splitlines() if ln.strip()]
+def test_rush_hour_sample_counts_and_the_score_orders_the_boards(sample_lines):
+    lines = [ln for ln in sample_lines if ln.strip()]
     sample = [parse_line(ln) for ln in lines[:: len(lines) // 40]]
     scores, moves = [], []
     for pos in sample:

@@ -1,29 +1,10 @@
-"""Shared by the batch tests: the Rush Hour sample beside the repository, a few of its lines."""
+"""Shared by the batch tests: a few lines of the Rush Hour sample as an input file."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-
-
-def _sample() -> Path:
-    """``shared/data/rush-hour/rush-hour-sample.txt`` beside the repository (or an ancestor)."""
-    rel = Path("shared", "data", "rush-hour", "rush-hour-sample.txt")
-    for folder in Path(__file__).resolve().parents[2:]:
-        if (folder / rel).is_file():
-            return folder / rel
-    return rel
-
-
-SAMPLE = _sample()
-
-
-@pytest.fixture(scope="session")
-def sample_lines() -> list[str]:
-    if not SAMPLE.is_file():
-        pytest.skip("the Rush Hour sample is not here")
-    return SAMPLE.read_text(encoding="ascii").splitlines()
 
 
 @pytest.fixture

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import random
-from pathlib import Path
 
 import pytest
 
@@ -23,27 +22,9 @@ from displace.riddle.validation import check_document
 from displace.verifier import verify_solution
 
 
-def _sample() -> Path:
-    """``shared/data/rush-hour/rush-hour-sample.txt`` beside the repository (or an ancestor)."""
-    rel = Path("shared", "data", "rush-hour", "rush-hour-sample.txt")
-    for folder in Path(__file__).resolve().parents[2:]:
-        if (folder / rel).is_file():
-            return folder / rel
-    return rel
-
-
-SAMPLE = _sample()
-needs_sample = pytest.mark.skipif(not SAMPLE.is_file(), reason="the Rush Hour sample is not here")
-
-
-def _lines() -> list[str]:
-    return SAMPLE.read_text(encoding="ascii").splitlines()
-
-
-@needs_sample
-def test_a_seeded_random_200_of_the_sample_match_the_database():
+def test_a_seeded_random_200_of_the_sample_match_the_database(sample_lines):
     """Every optimal count, and the cluster sizes of a few of them."""
-    picked = random.Random(2024).sample(_lines(), 200)
+    picked = random.Random(2024).sample(sample_lines, 200)
     for k, line in enumerate(picked):
         pos = parse_line(line)
         board = compile_board(rush_hour_riddle(pos.board))

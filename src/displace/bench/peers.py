@@ -20,6 +20,7 @@ from ..planners.registry import get_planner
 from ..riddle.io import load
 from ..search import Budget
 from .machine import machine_info
+from .reference import OMPL_PLANAR, shared_path
 
 __all__ = ["DEFAULT_RIDDLES", "format_ompl", "format_peers", "run_ompl_bench"]
 
@@ -30,7 +31,6 @@ DEFAULT_RIDDLES = (
     "thesis/obstacles-4",
     "thesis/obstacles-8",
 )
-DEFAULT_PEERS = Path(__file__).resolve().parents[4] / "shared" / "peers" / "ompl-planar"
 
 
 def _auto_runs(name: str, runs: int, budget_s: float) -> dict[str, Any]:
@@ -188,7 +188,7 @@ def run_ompl_bench(
     else:
         text = "OMPL skipped: not importable here."
     peers = []
-    pdir = Path(peers_dir) if peers_dir else DEFAULT_PEERS
+    pdir = Path(peers_dir) if peers_dir else (shared_path(*OMPL_PLANAR) or Path("shared", *OMPL_PLANAR))
     if pdir.is_dir():
         peers = _peer_rows(pdir, peer_budget, log)
         text += "\n\n" + format_peers(peers)
