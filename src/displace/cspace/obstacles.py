@@ -48,7 +48,14 @@ def padded(parts: Sequence[ArrayLike]) -> Array:
     >>> padded([[(0, 0), (1, 0), (0, 1)], [(0, 0), (1, 0), (1, 1), (0, 1)]])[0].tolist()
     [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 1.0]]
     """
-    return pack(parts)[0]
+    arrays = [np.asarray(p, dtype=np.float64).reshape(-1, 2) for p in parts]
+    if not arrays:
+        return pack(parts)[0]
+    counts = np.fromiter((len(a) for a in arrays), dtype=np.intp, count=len(arrays))
+    k = int(counts.max())
+    starts = np.cumsum(counts) - counts
+    index = starts[:, None] + np.minimum(np.arange(k), counts[:, None] - 1)
+    return np.concatenate(arrays)[index]
 
 
 def piece_parts(polygon: ArrayLike, anchor: ArrayLike) -> list[Array]:
@@ -136,8 +143,10 @@ def convex_walls(riddle: Riddle) -> tuple[NDArray[np.bool_], NDArray[np.object_]
     return shapely.area(hulls) - area <= 1e-12 * area, hulls
 
 
-def wall_hulls(riddle: Riddle) -> tuple[Array, ...]:
+def wall_hulls(riddle: Riddle, hulls: NDArray[np.object_] | None = None) -> tuple[Array, ...]:
     """The convex hull of every wall, CCW (a superset of the walls, without decomposing them).
+
+    ``hulls``: the walls' hulls as :func:`convex_walls` gives them, when already known.
 
     Examples
     --------
@@ -147,8 +156,13 @@ def wall_hulls(riddle: Riddle) -> tuple[Array, ...]:
     """
     if not riddle.walls:
         return ()
-    hulls = shapely.orient_polygons(convex_walls(riddle)[1], exterior_cw=False)
-    return tuple(shapely.get_coordinates(shapely.get_exterior_ring(h))[:-1] for h in hulls)
+    if hulls is None:
+        hulls = convex_walls(riddle)[1]
+    rings = shapely.get_exterior_ring(shapely.orient_polygons(hulls, exterior_cw=False))
+    xy, owner = shapely.get_coordinates(rings, return_index=True)
+    ends = np.searchsorted(owner, np.arange(1, len(rings) + 1)).tolist()
+    starts = [0, *ends[:-1]]
+    return tuple(xy[a : b - 1] for a, b in zip(starts, ends, strict=True))  # rings repeat the first
 
 
 def static_parts(riddle: Riddle) -> tuple[tuple[Array, ...], tuple[Array, ...]]:

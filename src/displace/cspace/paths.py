@@ -3,10 +3,11 @@
 A piece at a fixed angle moves like its anchor inside the free region, so a path
 of the piece is a path of a point there.
 
-* :func:`shortest_path`: the region is cut into triangles (GEOS's constrained
-  Delaunay triangulation, no extra vertices); an A* search over the triangles
-  (positions: the middles of the edges crossed) finds a channel, and the funnel
-  algorithm pulls the string tight inside it. The corners of the result are
+* :func:`shortest_path`: the region is cut into triangles without extra vertices
+  (:func:`~displace.cspace.triangles.triangle_corners`: earcut, or GEOS's constrained Delaunay
+  triangulation without it); an A* search over the triangles (positions: the
+  middles of the edges crossed) finds a channel, and the funnel algorithm pulls
+  the string tight inside it. The corners of the result are
   vertices of the region (corners of C-obstacles), so each straight leg touches
   obstacles at most, never cuts a corner.
 * :func:`axis_path`: for a piece that slides only along x and y, the fewest
@@ -29,19 +30,18 @@ Examples
 
 from __future__ import annotations
 
-import heapq
 import math
 from collections.abc import Sequence
-from itertools import count, pairwise
+from itertools import pairwise
 
 import numpy as np
 import shapely
 from numpy.typing import NDArray
 
 from ..geometry.constructive import orientation
-from ..geometry.predicates import deepest_triangle
+from .triangles import Triangulation
 
-__all__ = ["Triangulation", "axis_path", "path_length", "shortest_path"]
+__all__ = ["axis_path", "path_length", "shortest_path"]
 
 Point = tuple[float, float]
 Array = NDArray[np.float64]
@@ -56,93 +56,15 @@ def path_length(points: Sequence[Point]) -> float:
     return sum(math.dist(a, b) for a, b in pairwise(points))
 
 
-class Triangulation:
-    """A polygon with holes cut into CCW triangles, with their neighbours across each edge.
-
-    ``corners[t]`` are the vertex ids of triangle ``t`` (CCW), ``points[v]`` the
-    coordinates, ``neighbours[t, k]`` the triangle across edge ``k`` (from corner
-    ``k`` to corner ``k + 1``) or -1 at the region's boundary.
-    """
-
-    def __init__(self, region: shapely.Polygon) -> None:
-        tris = shapely.get_parts(shapely.constrained_delaunay_triangles(region))
-        xy = shapely.get_coordinates(tris).reshape(-1, 4, 2)[:, :3]
-        turn = (xy[:, 1, 0] - xy[:, 0, 0]) * (xy[:, 2, 1] - xy[:, 0, 1]) - (
-            xy[:, 1, 1] - xy[:, 0, 1]
-        ) * (xy[:, 2, 0] - xy[:, 0, 0])
-        xy = np.where((turn < 0)[:, None, None], xy[:, ::-1], xy)
-        keys = (xy[..., 0] + 1j * xy[..., 1]).reshape(-1)
-        unique, ids = np.unique(keys, return_inverse=True)
-        self.points = np.stack([unique.real, unique.imag], axis=1)
-        self.corners = ids.reshape(-1, 3)
-        self.xy = xy
-        n = len(self.corners)
-        a = self.corners
-        b = self.corners[:, [1, 2, 0]]
-        lo, hi = np.minimum(a, b).reshape(-1), np.maximum(a, b).reshape(-1)
-        edge = lo * len(unique) + hi
-        order = np.argsort(edge, kind="stable")
-        same = np.flatnonzero(edge[order][1:] == edge[order][:-1])
-        nb = np.full(3 * n, -1, dtype=np.int64)
-        first, second = order[same], order[same + 1]
-        nb[first] = second // 3
-        nb[second] = first // 3
-        self.neighbours = nb.reshape(n, 3)
-        # plain lists for the searches (numpy scalars are slow one at a time)
-        self._nbs = self.neighbours.tolist()
-        self._corners = self.corners.tolist()
-        self._points = self.points.tolist()
-
-    def __len__(self) -> int:
-        return len(self.corners)
-
-    def locate(self, point: Sequence[float]) -> int:
-        """The triangle that holds ``point``, or the nearest one when it lies just outside."""
-        return deepest_triangle(self.xy, point)
-
-    def channel(self, start: int, goal: int, a: Point, b: Point) -> list[int] | None:
-        """Triangles from ``start`` to ``goal`` (A* over triangles, positions at crossed edges)."""
-        if start == goal:
-            return [start]
-        pts, corners, nbs = self._points, self._corners, self._nbs
-        tie = count()
-        g = {start: 0.0}
-        where = {start: a}
-        parent = {start: -1}
-        heap = [(math.dist(a, b), next(tie), start)]
-        done = set()
-        while heap:
-            _, _, t = heapq.heappop(heap)
-            if t in done:
-                continue
-            if t == goal:
-                out = [t]
-                while parent[out[-1]] != -1:
-                    out.append(parent[out[-1]])
-                return out[::-1]
-            done.add(t)
-            here = where[t]
-            row, ids = nbs[t], corners[t]
-            for k in range(3):
-                u = row[k]
-                if u < 0 or u in done:
-                    continue
-                p, q = pts[ids[k]], pts[ids[(k + 1) % 3]]
-                mid = b if u == goal else ((p[0] + q[0]) * 0.5, (p[1] + q[1]) * 0.5)
-                cost = g[t] + math.dist(here, mid)
-                if cost < g.get(u, math.inf):
-                    g[u], where[u], parent[u] = cost, mid, t
-                    heapq.heappush(heap, (cost + math.dist(mid, b), next(tie), u))
-        return None
-
-    def portals(self, channel: list[int]) -> list[tuple[int, int]]:
-        """The edges crossed along ``channel`` as ``(left, right)`` vertex ids, seen moving forward."""
-        out = []
-        for t, u in pairwise(channel):
-            k = self._nbs[t].index(u)
-            ids = self._corners[t]
-            out.append((ids[(k + 1) % 3], ids[k]))
-        return out
+def _on_segment(x: Point, p: Sequence[float], q: Sequence[float]) -> bool:
+    """Whether ``x`` lies on segment ``p``-``q`` (to rounding of its length)."""
+    dx, dy = q[0] - p[0], q[1] - p[1]
+    d2 = dx * dx + dy * dy
+    cross = (x[0] - p[0]) * dy - (x[1] - p[1]) * dx
+    if abs(cross) > 1e-12 * max(d2, 1e-300):
+        return False
+    dot = (x[0] - p[0]) * dx + (x[1] - p[1]) * dy
+    return -1e-12 * d2 <= dot <= d2 * (1 + 1e-12)
 
 
 def _funnel(
@@ -201,8 +123,8 @@ def shortest_path(
     Examples
     --------
     >>> ring = shapely.box(0, 0, 6, 6).difference(shapely.box(1, 1, 5, 5))
-    >>> shortest_path(ring, (0.5, 0.5), (5.5, 5.5))
-    [(0.5, 0.5), (1.0, 5.0), (5.5, 5.5)]
+    >>> shortest_path(ring, (0.5, 0.5), (5.5, 5.5))    # round the hole: one of two equal ways
+    [(0.5, 0.5), (5.0, 1.0), (5.5, 5.5)]
     """
     a, b = (float(a[0]), float(a[1])), (float(b[0]), float(b[1]))
     tri = Triangulation(region) if triangulation is None else triangulation
@@ -212,7 +134,15 @@ def shortest_path(
     channel = tri.channel(start, goal, a, b)
     if channel is None:
         return None
-    path = _funnel(a, b, tri._points, tri.portals(channel))
+    portals = tri.portals(channel)
+    # an end on a crossed edge (a tie between the triangles on both sides) starts past it:
+    # a portal through the apex would give the funnel no side to turn to
+    pts = tri._points
+    while portals and _on_segment(a, pts[portals[0][0]], pts[portals[0][1]]):
+        portals.pop(0)
+    while portals and _on_segment(b, pts[portals[-1][0]], pts[portals[-1][1]]):
+        portals.pop()
+    path = _funnel(a, b, pts, portals)
     # drop repeated points (the ends may coincide with a corner)
     out = [path[0]]
     for p in path[1:]:

@@ -10,13 +10,15 @@ cheap answers first and stops at the first that works:
 3. a path at the current angle, then the turn at the goal;
 4. the roadmap (:mod:`.roadmap`): free components at a set of orientations,
    joined by turns at rotation windows (:mod:`.windows`), refined until a way is
-   found or the budget runs out.
+   found or the budget runs out; for a non-convex piece its hull's turns in the
+   windows where it may turn all the way round are tried first (``roadmap (hull)``).
 
 Steps 1-3 are tried first in conservative spaces when they are cheaper (coarse
 first): every non-convex wall replaced by its convex hull (no decomposition, fewer
 parts; only when the piece clears the hulls at its start and goal), and a
 non-convex piece by its hull. A plan found there is a plan for the riddle; the
-stage then says so (``turn-first (hulls)``).
+stage then says so (``turn-first (hulls)``). Those spaces share what does not
+depend on them: the walls' hulls, and the kernel's free turns where the walls stay.
 
 Every leg is one slide and every turn one rotation; each is checked with the
 geometry kernel's exact free travel or free turn before it is output, so a plan
@@ -54,12 +56,15 @@ from ..riddle.pose import Pose
 from ..riddle.riddle import Riddle, Target
 from .goals import Goal, PoseGoal, as_goal
 from .obstacles import convex_walls
-from .paths import Triangulation, axis_path, shortest_path
+from .paths import axis_path, shortest_path
 from .space import FreeRegion, PieceSpace, angle_key
+from .triangles import Triangulation
 
 __all__ = ["PiecePlan", "PiecePlanner", "plan_piece"]
 
 Point = tuple[float, float]
+
+_TURNS_KEPT = 4096  # free turns remembered per planner (all forgotten at once beyond)
 
 
 @dataclass(frozen=True)
@@ -75,6 +80,12 @@ class PiecePlan:
 
     def __bool__(self) -> bool:
         return self.end is not None
+
+
+def _clear_of(polygons: np.ndarray, body: shapely.Polygon) -> bool:
+    """Whether ``body`` overlaps none of ``polygons`` (touching allowed)."""
+    near = polygons[shapely.intersects(polygons, body)]
+    return not len(near) or bool((shapely.area(shapely.intersection(near, body)) <= 0.0).all())
 
 
 def _seconds(budget: Any) -> float | None:
@@ -122,6 +133,7 @@ class PiecePlanner:
         self._space: PieceSpace | None = None
         self._coarse: dict[tuple[bool, bool], PiecePlanner] = {}
         self._bent_hulls: np.ndarray | None = None
+        self._wall_hulls: np.ndarray | None = None  # every wall's hull (shapely), once known
         self.riddle = riddle
         self.index = piece if isinstance(piece, int) else riddle.index(piece)
         self.piece = riddle.pieces[self.index]
@@ -132,6 +144,9 @@ class PiecePlanner:
         self._triangles: weakref.WeakKeyDictionary[FreeRegion, dict[int, Triangulation]] = (
             weakref.WeakKeyDictionary()
         )
+        #: the kernel's free turns by (state, pose): shared with the coarse planners that
+        #: keep the walls (their kernel checks are the same)
+        self._free_turns: dict[tuple[tuple[Pose, ...], Pose], tuple[float, float]] = {}
 
     @property
     def space(self) -> PieceSpace:
@@ -139,8 +154,9 @@ class PiecePlanner:
         if self._space is None:
             hull, hull_walls = self._hulls
             self._space = PieceSpace(
-                self.riddle, self.index, world=self._world, hull=hull, hull_walls=hull_walls
-            )
+                self.riddle, self.index, world=self._world, hull=hull, hull_walls=hull_walls,
+                quick_union=True, hulls=self._wall_hulls,
+            )  # fmt: skip
         return self._space
 
     def _relaxations(self, state: tuple[Pose, ...], goal: Goal) -> list[tuple[bool, bool]]:
@@ -154,11 +170,11 @@ class PiecePlanner:
         if isinstance(goal, PoseGoal) and goal.angle is not None:
             bodies.append(shapely.Polygon(self.piece.polygon_at(Pose(goal.x, goal.y, goal.angle))))
         if self._bent_hulls is None:
-            convex, hulls = convex_walls(self.riddle)
-            self._bent_hulls = hulls[~convex]
+            convex, self._wall_hulls = convex_walls(self.riddle)
+            self._bent_hulls = self._wall_hulls[~convex]
         hulls = self._bent_hulls
         if len(hulls):
-            clear = all((shapely.area(shapely.intersection(hulls, b)) <= 0.0).all() for b in bodies)
+            clear = all(_clear_of(hulls, b) for b in bodies)
             if clear:
                 out.append((True, True))
         if not is_convex(self.piece.polygon):
@@ -228,7 +244,13 @@ class PiecePlanner:
         d = (to_angle - pose.angle) % 360.0
         if min(d, 360.0 - d) <= 1e-9:
             return None
-        ccw, cw = self.space.turn(state, pose)
+        key = (tuple(state), pose)
+        hit = self._free_turns.get(key)
+        if hit is None:
+            if len(self._free_turns) >= _TURNS_KEPT:
+                self._free_turns.clear()
+            hit = self._free_turns[key] = self.space.turn(state, pose)
+        ccw, cw = hit
         slack = math.degrees(self.space.tol.angular(self.space.radius))
         options = sorted([d, d - 360.0], key=abs)
         for deg in options:
@@ -283,7 +305,7 @@ class PiecePlanner:
         (its ``seconds`` are used).  Without ``roadmap`` only the cheap answers (steps
         1-3) are tried; planning again with it reuses what they computed.
         """
-        from .roadmap import roadmap_plan
+        from .roadmap import disc_plan, roadmap_plan
 
         clock = _Clock(_seconds(budget))
         goal = as_goal(goal)
@@ -304,6 +326,9 @@ class PiecePlanner:
                 coarse = self._coarse[level] = PiecePlanner(
                     self.riddle, self.index, world=self._world, hull=level[0], hull_walls=level[1]
                 )
+                coarse._wall_hulls = self._wall_hulls
+                if not level[1]:
+                    coarse._free_turns = self._free_turns
             found = coarse._direct(state, goal, clock)
             if found is not None:
                 return done(found[0], found[1] + (" (hulls)" if level[1] else " (hull)"))
@@ -311,6 +336,13 @@ class PiecePlanner:
         if found is not None:
             return done(*found)
         if roadmap and not clock.out() and self.can_turn:
+            coarse = self._coarse.get((True, False))
+            if coarse is not None:
+                # turns in the disc windows of the piece's hull first: a few convex sums
+                # instead of one per pair of parts, and most ways a hull fits through
+                moves = disc_plan(coarse, state, goal, clock)
+                if moves is not None:
+                    return done(moves, "roadmap (hull)")
             moves = roadmap_plan(self, state, goal, clock)
             if moves is not None:
                 return done(moves, "roadmap")

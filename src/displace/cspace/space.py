@@ -55,6 +55,7 @@ State = tuple[Pose, ...]
 Point = tuple[float, float]
 
 _CACHE = 256  # free regions kept per piece (oldest dropped first)
+_POLYGON = 3  # shapely's type id of a Polygon
 #: How far (a fraction of the tolerance) ``free(..., touching=True)`` erodes the C-obstacles.
 TOUCH = 1e-3
 #: Above this many (static part, piece part) pairs a slide is checked against the nearby parts only.
@@ -147,6 +148,13 @@ class PieceSpace:
     hull_walls : take each wall's convex hull instead of the wall, for the C-obstacles
         and the kernel checks alike (no decomposition; conservative too: a motion
         clear of the hulls is clear of the walls).
+    quick_union : for planning only: when every static C-obstacle is the sum of a whole
+        convex wall (or frame slab) and a one-part piece, take the free region as GEOS's
+        buffer of distance 0 of the border with the C-obstacles as holes (union and
+        difference at once, about twice as fast there as the cascaded union; far slower
+        where the sums of a decomposed wall's parts overlap along their shared
+        diagonals). Provers keep the cascaded union; a planner checks every move with
+        the kernel anyway.
     """
 
     def __init__(
@@ -157,6 +165,8 @@ class PieceSpace:
         world: World | None = None,
         hull: bool = False,
         hull_walls: bool = False,
+        quick_union: bool = False,
+        hulls: NDArray[np.object_] | None = None,
     ) -> None:
         self.riddle = riddle
         self.index = piece if isinstance(piece, int) else riddle.index(piece)
@@ -166,7 +176,7 @@ class PieceSpace:
         self._world = None if hull_walls else world
         self.hull_walls = hull_walls
         if hull_walls:
-            walls = wall_hulls(riddle)
+            walls = wall_hulls(riddle, hulls)
             frame = tuple(outside_parts(riddle.border, FRAME_MARGIN * riddle.size))
             self._start_parts = [
                 [part + np.asarray(p.anchor) for part in piece_parts(p.polygon, p.anchor)]
@@ -196,6 +206,8 @@ class PieceSpace:
         self.radius = float(np.sqrt((rel**2).sum(axis=-1).max()))
         self.hull = hull
         self._own = padded([convex_hull(rel)]) if hull else self._relative[self.index]
+        whole = hull_walls or len(walls) == len(riddle.walls)  # no wall was cut into parts
+        self._buffer_union = quick_union and whole and len(self._own) == 1
         self._border = shapely.Polygon(riddle.border)
         self._static_free: OrderedDict[float, tuple[shapely.Geometry, ...]] = OrderedDict()
         self._free: OrderedDict[tuple, FreeRegion] = OrderedDict()
@@ -257,20 +269,28 @@ class PieceSpace:
         ]
         return shapely.polygons(np.concatenate(out))
 
-    def _static_region(self, angle: float) -> tuple[shapely.Geometry, shapely.Geometry]:
-        """``(free region, union of C-obstacles)`` of the walls and the border at ``angle``."""
+    def _static_region(self, angle: float) -> shapely.Geometry:
+        """The free region of the walls and the border at ``angle``."""
         key = angle_key(angle)
         hit = self._static_free.get(key)
         if hit is None:
             parts = self.parts_at(angle)
-            union = shapely.disjoint_subset_union_all(self.static_cobstacles(angle))
+            sums = self.static_cobstacles(angle)
             # the anchor is where some point of the piece (its first vertex) is inside the border
             r0 = parts[0, 0]
             inside = shapely.transform(self._border, lambda xy: xy - r0)
-            hit = self._static_free[key] = (shapely.difference(inside, union), union, inside)
+            if self._buffer_union:
+                # one buffer of distance 0 of the border with every C-obstacle as a hole: the
+                # depth rule keeps what lies inside the border and in no hole, the difference
+                holes = shapely.get_exterior_ring(sums)
+                shell = shapely.get_exterior_ring(inside)
+                region = shapely.buffer(shapely.polygons(shell, holes=holes), 0.0)
+            else:
+                region = shapely.difference(inside, shapely.disjoint_subset_union_all(sums))
+            hit = self._static_free[key] = (region, inside)
             if len(self._static_free) > _CACHE:
                 self._static_free.popitem(last=False)
-        return hit[0], hit[1]
+        return hit[0]
 
     def free(
         self, state: Sequence[Pose], angle: float | None = None, *, touching: bool = False
@@ -291,7 +311,7 @@ class PieceSpace:
         if hit is not None:
             self._free.move_to_end(key)
             return hit
-        region, static = self._static_region(angle)
+        region = self._static_region(angle)
         moving = self.piece_cobstacles(state, angle)
         corners = None
         if touching:
@@ -305,18 +325,18 @@ class PieceSpace:
             if static is None:
                 static = self._static_free[key] = eroded(self.static_cobstacles(angle))  # type: ignore[index]
             union = shapely.union_all([static, eroded(moving)]) if len(moving) else static
-            inside = self._static_free[angle_key(angle)][2]
+            inside = self._static_free[angle_key(angle)][1]
             region = shapely.difference(inside, union)
             corners = shapely.get_coordinates(
                 np.concatenate([self.static_cobstacles(angle), moving])
             )
         elif len(moving):
             region = shapely.difference(region, shapely.union_all(moving))
-        parts = [
-            g for g in shapely.get_parts(region) if isinstance(g, shapely.Polygon) and g.area > 0
-        ]
-        parts.sort(key=lambda g: -g.area)
-        free = FreeRegion(float(angle), region, tuple(parts), self.eps, corners)
+        parts = shapely.get_parts(region)
+        area = shapely.area(parts)
+        keep = np.flatnonzero((shapely.get_type_id(parts) == _POLYGON) & (area > 0))
+        keep = keep[np.argsort(-area[keep], kind="stable")]  # largest first
+        free = FreeRegion(float(angle), region, tuple(parts[keep].tolist()), self.eps, corners)
         self._free[key] = free
         if len(self._free) > _CACHE:
             self._free.popitem(last=False)
@@ -420,6 +440,23 @@ class PieceSpace:
         verts = self.parts_at(pose.angle, j, exact=True) + np.array([pose.x, pose.y])
         return verts, edge_normals(verts)
 
+    def _movers(self, starts: Sequence[Pose]) -> tuple[Array, Array]:
+        """This piece's convex parts at each pose of ``starts``, packed: ``(L, P, K, 2)`` twice.
+
+        Parts and normals are turned once per angle; the poses only translate them.
+        """
+        by_angle: dict[float, tuple[Array, Array]] = {}
+        verts, normals = [], []
+        for pose in starts:
+            key = angle_key(pose.angle)
+            hit = by_angle.get(key)
+            if hit is None:
+                v = self.parts_at(pose.angle, self.index, exact=True)
+                hit = by_angle[key] = (v, edge_normals(v))
+            verts.append(hit[0] + np.array([pose.x, pose.y]))
+            normals.append(hit[1])
+        return np.stack(verts), np.stack(normals)
+
     def slides_ok(
         self, state: Sequence[Pose], starts: Sequence[Pose], vectors: Sequence[tuple[float, float]]
     ) -> NDArray[np.bool_]:
@@ -439,12 +476,12 @@ class PieceSpace:
             return ok
         if self._static_normals is None:
             self._static_normals = edge_normals(self._static)
-        movers = [self._packed_at(self.index, starts[i]) for i in live]
-        # only the static parts that meet the box all the slides sweep can stop one
-        ends = np.concatenate(
-            [np.concatenate([v, v + vec[i]]).reshape(-1, 2) for (v, _), i in zip(movers, live, strict=True)]
-        )
-        lo_all, hi_all = ends.min(axis=0) - self.eps, ends.max(axis=0) + self.eps
+        mv, mn = self._movers([starts[i] for i in live])  # (L, Pm, K, 2)
+        # the box each slide sweeps; only the static parts that meet the box of all can stop one
+        lo0, hi0 = mv.min(axis=(1, 2)), mv.max(axis=(1, 2))
+        lo = np.minimum(lo0, lo0 + vec[live]) - self.eps
+        hi = np.maximum(hi0, hi0 + vec[live]) + self.eps
+        lo_all, hi_all = lo.min(axis=0), hi.max(axis=0)
         near = np.flatnonzero(
             ((self._static_lo <= hi_all) & (self._static_hi >= lo_all)).all(axis=1)
         )
@@ -454,17 +491,15 @@ class PieceSpace:
                 v, nrm = self._packed_at(j, pose)
                 obs_v.append(v)
                 obs_n.append(nrm)
-        k = max(v.shape[1] for v in obs_v)
-        k = max(k, movers[0][0].shape[1])
+        k = max(max(v.shape[1] for v in obs_v), mv.shape[2])
         ov = np.concatenate([repad(v, nrm, k)[0] for v, nrm in zip(obs_v, obs_n, strict=True)])
         on = np.concatenate([repad(v, nrm, k)[1] for v, nrm in zip(obs_v, obs_n, strict=True)])
-        mv = np.stack([repad(v, nrm, k)[0] for v, nrm in movers])  # (L, Pm, k, 2)
-        mn = np.stack([repad(v, nrm, k)[1] for v, nrm in movers])
+        if mv.shape[2] < k:
+            extra = k - mv.shape[2]
+            mv = np.concatenate([mv, np.repeat(mv[:, :, -1:], extra, axis=2)], axis=2)
+            mn = np.concatenate([mn, np.repeat(mn[:, :, -1:], extra, axis=2)], axis=2)
         d = vec[live] / length[live, None]
         # broad phase: the box a slide sweeps against each obstacle part's box
-        lo0, hi0 = mv.min(axis=(1, 2)), mv.max(axis=(1, 2))
-        lo = np.minimum(lo0, lo0 + vec[live]) - self.eps
-        hi = np.maximum(hi0, hi0 + vec[live]) + self.eps
         olo, ohi = ov.min(axis=1), ov.max(axis=1)
         near = ((olo[None] <= hi[:, None]) & (ohi[None] >= lo[:, None])).all(axis=2)  # (L, O)
         leg, obs = np.nonzero(near)

@@ -127,9 +127,10 @@ def first_answer(
     ``unsolvable`` with a proof; or (with ``plan_alone``), when one piece alone has
     to move, its plan (``solved``), or ``gave_up`` when planning used the whole
     time budget.  ``None`` when the search has to decide (a one-piece plan not
-    found is no proof: the search still tries).  For one piece the cheapest
-    proofs come first, then the cheap plans, then the disc relaxation, then the
-    roadmap: a riddle solved by a straight path never pays for the dearer proof.
+    found is no proof: the search still tries).  For one piece the cheap plans
+    come first (no turn, or one turn at an end: a few milliseconds), then the
+    proofs, cheapest first, then the roadmap: a riddle solved by a short plan
+    never pays for a proof, and a proof spares the roadmap's search.
     """
     t0 = time.perf_counter()
     try:
@@ -155,17 +156,14 @@ def _first_answer(
     if i is None:
         proof = prove_unsolvable(riddle)
         return (None if proof is None else unsolvable(riddle, proof, spent())), spent()
-    for prover in (prove_blocked, prove_translation_only):
-        proof = prover(riddle)
-        if proof is not None:
-            return unsolvable(riddle, proof, spent()), spent()
     planner = PiecePlanner(riddle, i)
     sol = plan_piece_alone(riddle, i, seconds=left(), planner=planner, roadmap=False)
     if sol:
         return replace(sol, stats=replace(sol.stats, seconds=round(spent(), 6))), spent()
-    proof = prove_disc_relaxation(riddle)
-    if proof is not None:
-        return unsolvable(riddle, proof, spent()), spent()
+    for prover in (prove_blocked, prove_translation_only, prove_disc_relaxation):
+        proof = prover(riddle)
+        if proof is not None:
+            return unsolvable(riddle, proof, spent()), spent()
     sol = plan_piece_alone(riddle, i, seconds=left(), planner=planner)
     if sol or (sol.stats is not None and sol.stats.reason == "seconds"):
         return replace(sol, stats=replace(sol.stats, seconds=round(spent(), 6))), spent()
