@@ -28,11 +28,14 @@ __all__ = ["absolute_lattice", "coordinate_lattice", "points_lattice", "riddle_l
 def coordinate_lattice(values: Sequence[float], max_denominator: int = 1000) -> float | None:
     """The greatest step ``g`` with every value a multiple of ``g`` (``None`` if there is none).
 
-    >>> coordinate_lattice([0, 1.5, 4, 10])
-    0.5
+    >>> coordinate_lattice([0, 1.5, 4, 10]), coordinate_lattice([0, 4, 6.0])
+    (0.5, 2.0)
     >>> coordinate_lattice([0, math.pi]) is None
     True
     """
+    if all(float(v).is_integer() for v in values):  # whole numbers (Rush Hour): no fractions
+        g = math.gcd(*(int(v) for v in values))
+        return float(g) if g else None
     fracs = []
     for v in values:
         f = Fraction(v).limit_denominator(max_denominator)

@@ -35,6 +35,7 @@ __all__ = ["REPEAT", "Alarm", "DeadlineReached", "alarm_at"]
 
 REPEAT = 0.25
 """Seconds between rings of the alarm (and repeats of Ctrl-C) until they are heard."""
+_REPEATER = "displace-ctrl-c"
 
 
 class DeadlineReached(KeyboardInterrupt):
@@ -97,8 +98,6 @@ def alarm_at(deadline: float | None) -> Iterator[Alarm]:
         return
     with ExitStack() as stack:
         if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
-            signal.signal(signal.SIGINT, alarm.interrupt)
-            stack.callback(signal.signal, signal.SIGINT, signal.default_int_handler)
             stop = threading.Event()
 
             def repeat() -> None:
@@ -106,7 +105,17 @@ def alarm_at(deadline: float | None) -> Iterator[Alarm]:
                     if alarm.unheard:
                         _thread.interrupt_main()
 
-            threading.Thread(target=repeat, name="displace-ctrl-c", daemon=True).start()
+            def interrupt(signum: int, frame: Any) -> None:
+                # the watch for a swallowed Ctrl-C starts with the first one (not with
+                # every solve: a batch worker solves thousands without one)
+                if not watching:
+                    watching.append(threading.Thread(target=repeat, name=_REPEATER, daemon=True))
+                    watching[0].start()
+                alarm.interrupt(signum, frame)
+
+            watching: list[threading.Thread] = []
+            signal.signal(signal.SIGINT, interrupt)
+            stack.callback(signal.signal, signal.SIGINT, signal.default_int_handler)
             stack.callback(stop.set)
         if deadline is not None:
             stack.enter_context(_ringing(alarm, deadline))

@@ -19,47 +19,24 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
+from functools import cached_property
 
-import numpy as np
 import shapely
-from numpy.typing import NDArray
 
 from ..exceptions import InvalidMoveError, VerificationError, VerificationTimeout
 from ..motion.moves import Move, Rotate, Translate
 from ..motion.solution import Solution
 from ..riddle.pose import Pose, fold_angle
-from ..riddle.riddle import Piece, Riddle
+from ..riddle.riddle import Riddle
+from .boxes import Box, Boxes
 from .obstacles import Obstacles
+from .replay import Point, Replay
 from .report import Report
-from .sweep import Parts, convex_parts, parts_at, slide_hulls, turn_chunks, turn_hulls
+from .sweep import Parts, convex_parts
 
 __all__ = ["Verifier", "assert_valid", "verify_moves", "verify_solution"]
 
 ANGLE_TOLERANCE = 1e-6  # degrees, as in Riddle.is_solved
-
-
-def _moves_text(piece: Piece) -> str:
-    return ", ".join(sorted(piece.moves)) or "none"
-
-
-def _forbidden(piece: Piece, move: Translate | Rotate) -> str | None:
-    """Why ``piece`` may not make ``move``, or ``None`` when the motion is allowed."""
-    allowed = f"(its moves: {_moves_text(piece)})"
-    if isinstance(move, Rotate):
-        if move.degrees == 0.0:
-            return f"{piece.id}: empty move (rotation by 0)"
-        if "rotate" not in piece.moves:
-            return f"{piece.id} may not rotate {allowed}"
-        return None
-    if move.dx == 0.0 and move.dy == 0.0:
-        return f"{piece.id}: empty move (slide by 0,0)"
-    if move.dy == 0.0:
-        ok, what = bool(piece.moves & {"x", "xy"}), "slide along x"
-    elif move.dx == 0.0:
-        ok, what = bool(piece.moves & {"y", "xy"}), "slide along y"
-    else:
-        ok, what = "xy" in piece.moves, "slide diagonally"
-    return None if ok else f"{piece.id} may not {what} {allowed}"
 
 
 class Verifier:
@@ -70,21 +47,45 @@ class Verifier:
     front door verifies before and after it) keeps one, and pays for the set-up
     (shapely polygons, the parts' triangulation, the start state's check) once.
 
+    A slide or a start whose bounding box clears every obstacle's and stays in a
+    rectangular border is accepted without building its polygons (:mod:`.boxes`:
+    exact, it clears only what the shapely replay would find nothing in); the
+    shapely geometry is built on first need.  ``box_test=False`` replays
+    everything with shapely (the tests compare the two).
+
     Examples
     --------
     >>> from displace.riddle.io import load
     >>> check = Verifier(load("thesis/translation"))
     >>> bool(check.moves(["O -y 2", "M +y 2", "M +x 10"])), bool(check.moves(["M +x 10"]))
     (True, False)
+    >>> Verifier(load("thesis/translation"), box_test=False).moves(["M +x 10"]) == check.moves(["M +x 10"])
+    True
     """
 
-    def __init__(self, riddle: Riddle) -> None:
+    def __init__(self, riddle: Riddle, *, box_test: bool = True) -> None:
         self.riddle = riddle
-        self.obstacles = Obstacles.of(riddle)
-        self.parts: list[Parts] = [convex_parts(p.polygon) for p in riddle.pieces]
-        self.perimeter = [shapely.Polygon(p.polygon).length for p in riddle.pieces]
-        #: the start state's polygons and problems, once asked for
-        self._start: tuple[list[shapely.Polygon], list[str]] | None = None
+        #: the border's and the walls' boxes, or ``None`` when every check goes to shapely
+        self.boxes: Boxes | None = (
+            Boxes.of(riddle.border, (w.polygon for w in riddle.walls)) if box_test else None
+        )
+        #: the start state's corners, boxes and problems, once asked for
+        self._start: tuple[list[list[Point]], list[Box], list[str]] | None = None
+
+    @cached_property
+    def obstacles(self) -> Obstacles:
+        """The border and walls as prepared shapely geometry."""
+        return Obstacles.of(self.riddle)
+
+    @cached_property
+    def parts(self) -> list[Parts]:
+        """Each piece's convex parts at its start pose."""
+        return [convex_parts(p.polygon) for p in self.riddle.pieces]
+
+    @cached_property
+    def perimeter(self) -> list[float]:
+        """Each piece's perimeter (the scale of an overlap's area in :func:`.obstacles.judge`)."""
+        return [shapely.Polygon(p.polygon).length for p in self.riddle.pieces]
 
     def moves(
         self,
@@ -108,123 +109,17 @@ class Verifier:
             return Report(False, (problem,), riddle.start_state(), None, 0)
         return _run(self, solution.moves, None, solution.poses, True, deadline)
 
-    def replay(self, state: tuple[Pose, ...], at_start: bool) -> tuple[_Replay, list[str]]:
+    def replay(self, state: tuple[Pose, ...], at_start: bool) -> tuple[Replay, list[str]]:
         """A replay from ``state`` and the state's problems (remembered for the riddle's start)."""
         if not at_start:
-            replay = _Replay(self, state, None)
+            replay = Replay(self, state)
             return replay, replay.start_problems()
         if self._start is None:
-            replay = _Replay(self, state, None)
-            self._start = (list(replay.shapes), replay.start_problems())
-            return replay, self._start[1]
-        return _Replay(self, state, list(self._start[0])), self._start[1]
-
-
-class _Replay:
-    """Mutable replay state: the poses and the shapely polygons of every piece."""
-
-    def __init__(
-        self, setup: Verifier, state: tuple[Pose, ...], shapes: list[shapely.Polygon] | None
-    ) -> None:
-        self.riddle = setup.riddle
-        self.obstacles = setup.obstacles
-        self.state = state
-        self.parts = setup.parts
-        self.perimeter = setup.perimeter
-        self.shapes = shapes if shapes is not None else [
-            self._shape(i, pose) for i, pose in enumerate(state)
-        ]
-
-    def _shape(self, i: int, pose: Pose) -> shapely.Polygon:
-        return shapely.Polygon(self.riddle.pieces[i].polygon_at(pose))
-
-    def _parts(self, i: int, pose: Pose) -> Parts:
-        p = self.riddle.pieces[i]
-        return parts_at(self.parts[i], p.anchor, p.angle, pose)
-
-    def _others(self, i: int, skip: int = -1) -> list[tuple[str, shapely.Polygon]]:
-        pieces = self.riddle.pieces
-        return [(pieces[j].id, s) for j, s in enumerate(self.shapes) if j != i and j > skip]
-
-    def _within_reach(self, i: int, parts: Parts, centre: tuple[float, float]) -> NDArray[np.bool_]:
-        """Which parts of piece ``i`` may meet an obstacle or the border while turning about ``centre``.
-
-        A turn keeps every point at its distance from the centre, so a part whose
-        range of distances is apart (by more than the tolerance) from every
-        obstacle's, and that stays inside the largest disc about the centre within
-        the border, cannot hit anything at any angle: its sweep need not be built.
-        """
-        c = shapely.Point(centre)
-        eps = self.obstacles.eps
-        polys = shapely.polygons(parts)
-        lo = shapely.distance(c, polys)
-        hi = np.sqrt(((parts - np.asarray(centre)) ** 2).sum(axis=-1)).max(axis=1)
-        obstacles = [*self.obstacles.walls, *(poly for _, poly in self._others(i))]
-        near = np.zeros(len(parts), dtype=bool)
-        for obstacle in obstacles:
-            o_lo = shapely.distance(c, obstacle)
-            o_hi = float(
-                np.sqrt(((shapely.get_coordinates(obstacle) - centre) ** 2).sum(axis=1)).max()
-            )
-            near |= (lo <= o_hi + eps) & (hi >= o_lo - eps)
-        border = self.obstacles.border
-        room = shapely.distance(c, border.exterior) if shapely.contains(border, c) else 0.0
-        near |= hi >= room - eps
-        return near
-
-    def start_problems(self) -> list[str]:
-        """Overlaps and border violations in the current (start) state."""
-        out = []
-        for i, pose in enumerate(self.state):
-            pid = self.riddle.pieces[i].id
-            if not all(map(math.isfinite, pose.as_tuple())):
-                out.append(f"start: {pid} has no finite pose {pose}")
-                continue
-            region = np.array(list(shapely.polygons(self._parts(i, pose))), dtype=object)
-            for hit in self.obstacles.hits(region, self._others(i, skip=i), self.perimeter[i]):
-                verb = "is outside" if hit.kind == "border" else "overlaps"
-                out.append(f"start: {pid} {verb} {hit}")
-        return out
-
-    def play(self, move: Translate | Rotate, deadline: float | None = None) -> list[str]:
-        """Check ``move`` in the current state; apply it when it is legal.
-
-        A long turn is checked in chunks (:func:`.sweep.turn_chunks`), with the
-        ``deadline`` looked at between them.
-        """
-        try:
-            i = self.riddle.index(move.piece)
-        except KeyError:
-            return [f"unknown piece {move.piece!r}"]
-        piece = self.riddle.pieces[i]
-        if reason := _forbidden(piece, move):
-            return [reason]
-        pose = self.state[i]
-        parts = self._parts(i, pose)
-        if isinstance(move, Translate):
-            verb = "sweeps into"
-            hits = self.obstacles.hits(
-                slide_hulls(parts, move.dx, move.dy), self._others(i), self.perimeter[i]
-            )
-        else:
-            verb = "turns into"
-            hits = []
-            # parts whose distances from the centre no obstacle shares cannot meet one
-            near = self._within_reach(i, parts, (pose.x, pose.y))
-            centre, eps = (pose.x, pose.y), self.obstacles.eps
-            for start, degrees in turn_chunks(parts[near], centre, move.degrees, eps):
-                if deadline is not None and time.perf_counter() > deadline:
-                    raise VerificationTimeout(f"verification stopped at its deadline in move '{move}'")
-                turned = self._parts(i, pose.rotated(start))[near]
-                region = turn_hulls(turned, centre, degrees, eps)
-                if hits := self.obstacles.hits(region, self._others(i), self.perimeter[i]):
-                    break
-        if hits:
-            return [f"{piece.id} {'leaves' if h.kind == 'border' else verb} {h}" for h in hits]
-        new = move.apply(pose)
-        self.state = (*self.state[:i], new, *self.state[i + 1 :])
-        self.shapes[i] = self._shape(i, new)
-        return []
+            replay = Replay(self, state)
+            self._start = (list(replay.corners), list(replay.boxes), replay.start_problems())
+            return replay, self._start[2]
+        corners, boxes, problems = self._start
+        return Replay(self, state, (list(corners), list(boxes))), problems
 
 
 def _pose_mismatch(riddle: Riddle, actual: Pose, claimed: Pose) -> bool:
