@@ -298,8 +298,9 @@ def rotation_step_problems(step: float, radii: Mapping[str, float], eps: float) 
     if radii:
         pid, radius = max(radii.items(), key=lambda kv: kv[1])
         reach = radius * math.radians(step)
-        # a piece too small to turn visibly at all is refused for its size instead
-        if reach < eps and math.degrees(eps / radius) <= 360.0:
+        # a piece too small to turn visibly at all (a point: radius 0) is refused for its
+        # size or its polygon instead
+        if 0.0 < reach < eps and math.degrees(eps / radius) <= 360.0:
             problems.append(
                 Problem(
                     "error",

@@ -34,7 +34,7 @@ def check_polygon(path: str, points: Any) -> tuple[Any, list[Problem]]:
     pts = [tuple(map(float, p)) for p in points]
     dedup = [p for k, p in enumerate(pts) if p != pts[k - 1]] if len(pts) > 1 else pts
     if len(set(dedup)) < 3:
-        return None, [Problem("error", path, f"fewer than 3 distinct vertices ({len(set(dedup))})")]
+        return None, [Problem("error", path, f"fewer than 3 distinct vertices ({len(set(pts))})")]
     ring = shapely.linearrings(np.asarray(dedup, dtype=float))  # arrays: fast for 2000 vertices
     poly = shapely.Polygon(ring)
     x0, y0, x1, y1 = poly.bounds
