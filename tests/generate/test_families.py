@@ -65,3 +65,20 @@ def test_polygons_are_solved_and_verified_with_convex_and_non_convex_pieces():
 def test_unknown_family_names_the_known_ones():
     with pytest.raises(UnknownNameError, match="rush-hour, sliding, polygons"):
         next(generate("tangram", count=1, seed=0))
+
+
+def test_the_same_riddles_whatever_the_number_of_jobs():
+    """Climbs run ahead on other processes, yet the first success in the attempts' order is kept."""
+    one = [(dumps(g.riddle), g.solution.dumps())
+           for g in generate("rush-hour", count=3, seed=4, min_moves=14, jobs=1)]
+    two = [(dumps(g.riddle), g.solution.dumps())
+           for g in generate("rush-hour", count=3, seed=4, min_moves=14, jobs=2)]
+    assert one == two
+
+
+def test_rush_hour_walls_fixed_or_drawn():
+    fixed = list(generate("rush-hour", count=2, seed=3, min_moves=10, walls=2))
+    assert [board_string(g.riddle).count("x") for g in fixed] == [2, 2]
+    drawn = {board_string(g.riddle).count("x") for g in generate("rush-hour", count=6, seed=3,
+                                                                     min_moves=8)}
+    assert drawn <= {0, 1, 2}

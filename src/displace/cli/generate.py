@@ -21,7 +21,13 @@ def generate(
     ] = None,
     max_moves: Annotated[int | None, typer.Option(help="Most moves of the answer.", min=1)] = None,
     pieces: Annotated[int | None, typer.Option(help="Pieces (polygons).", min=2, max=12)] = None,
-    walls: Annotated[int, typer.Option(help="Fixed wall cells (rush-hour).", min=0, max=6)] = 0,
+    walls: Annotated[
+        int | None,
+        typer.Option(help="Fixed wall cells of each board (rush-hour; default: 0, 1 or 2, drawn).", min=0, max=6),
+    ] = None,
+    jobs: Annotated[
+        int, typer.Option(help="Processes that climb at once (rush-hour, sliding); the same riddles for any.", min=1)
+    ] = 1,
     output: Annotated[
         Path, typer.Option("-o", "--output", help="The directory to write NAME.json and NAME.solution.json to.")
     ] = Path("."),
@@ -55,7 +61,7 @@ def generate(
     t0 = time.perf_counter()
     try:
         for g in run(family, count=count, seed=seed, min_moves=min_moves, max_moves=max_moves,
-                     pieces=pieces, walls=walls):
+                     pieces=pieces, walls=walls, jobs=jobs):
             path = output / f"{g.name}.json"
             path.write_text(dumps(g.riddle), encoding="utf-8")
             (output / f"{g.name}.solution.json").write_text(g.solution.dumps(), encoding="utf-8")

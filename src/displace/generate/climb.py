@@ -9,7 +9,9 @@ cluster.  Its distance is the proven optimum of the riddle that starts there.
 :func:`climb` starts from a random board and keeps changing it a little (one
 piece taken away, added or moved, by the family's ``mutate``), always from the
 hardest position of the current cluster, and keeps a change that does not make
-the cluster easier.  Hard boards are rare among random ones (most random Rush
+the cluster easier.  It rates a candidate by the family's ``rate``:
+:func:`on_lattice` (the general engine, :func:`hardest_state`) or a faster
+explorer of the family's own (Rush Hour: :mod:`displace.lattice.rush_hour_cluster`).  Hard boards are rare among random ones (most random Rush
 Hour boards take fewer than ten moves) but they lie close to one another, so a
 climb reaches 30 or 40 moves in a few dozen explorations where random sampling
 would need thousands.
@@ -33,7 +35,7 @@ from ..lattice.board import Board
 from ..lattice.search import explore
 from ..search.budget import Budget
 
-__all__ = ["Hardest", "climb", "hardest_state", "label"]
+__all__ = ["Hardest", "Rated", "climb", "hardest_state", "label", "on_lattice"]
 
 T = TypeVar("T")
 
@@ -101,9 +103,34 @@ def label(board: Board, key: int) -> str:
 
 
 @dataclass(frozen=True)
-class _Step(Generic[T]):
-    candidate: T
-    hardest: Hardest
+class Rated(Generic[T]):
+    """A candidate's cluster as a climb sees it: its hardest position and how hard that is."""
+
+    candidate: T  # the hardest position, as a candidate the family can change
+    moves: int  # its proven optimal number of moves
+    states: int  # positions in its cluster
+    label: str  # the cluster's name (a generator hands out each cluster once)
+
+
+def on_lattice(
+    board_of: Callable[[T], Board | None],
+    candidate_at: Callable[[Hardest], T],
+    *,
+    max_moves: int | None = None,
+    max_states: int | None = None,
+) -> Callable[[T], Rated[T] | None]:
+    """A climb's ``rate`` by the lattice engine: the candidate compiled by ``board_of``, then :func:`hardest_state`."""
+
+    def rate(candidate: T) -> Rated[T] | None:
+        board = board_of(candidate)
+        found = None if board is None else hardest_state(
+            board, max_moves=max_moves, max_states=max_states
+        )
+        if found is None:
+            return None
+        return Rated(candidate_at(found), found.moves, found.states, found.label)
+
+    return rate
 
 
 def climb(
@@ -111,31 +138,31 @@ def climb(
     *,
     fresh: Callable[[random.Random], T],
     mutate: Callable[[random.Random, T], T | None],
-    board_of: Callable[[T], Board | None],
-    candidate_at: Callable[[Hardest], T],
+    rate: Callable[[T], Rated[T] | None],
     min_moves: int,
-    max_moves: int | None = None,
-    max_states: int | None = None,
     steps: int = 60,
     restarts: int = 200,
     avoid: Callable[[str], bool] = lambda _: False,
     near: T | None = None,
-) -> Hardest | None:
-    """A position of at least ``min_moves`` (and at most ``max_moves``) proven optimal moves.
+) -> Rated[T] | None:
+    """A cluster whose hardest position takes at least ``min_moves`` proven optimal moves.
 
+    ``rate`` explores a candidate's cluster (``None`` when it has no solvable
+    position, none within the family's move limit, or is too large to explore).
     Each restart draws a ``fresh`` candidate and takes up to ``steps`` mutations
     from the hardest position of the current cluster, keeping those that do not
-    make it easier; it ends as soon as the hardest position is hard enough and
-    its cluster is not one ``avoid`` rejects (given the cluster's
-    :func:`label`: a generator avoids handing out one cluster twice).  ``None`` after
-    ``restarts`` restarts without success.
+    make it easier; it ends as soon as a cluster is hard enough and is not one
+    ``avoid`` rejects (given the cluster's label: a generator avoids handing out
+    one cluster twice) — checked before the comparison, so that a climb that
+    stands on a cluster already handed out takes the first new one hard enough,
+    even if easier.  ``None`` after ``restarts`` restarts without success.
 
     ``near`` is a candidate to start the first climb from (a mutation of it),
     instead of a fresh one: a generator that has just found a hard board starts
     the next climb beside it, where hard boards are common.
     """
     for restart in range(restarts):
-        current: _Step[T] | None = None
+        current: Rated[T] | None = None
         for _ in range(steps + 1):
             if current is not None:
                 cand = mutate(rng, current.candidate)
@@ -145,15 +172,12 @@ def climb(
                 cand = fresh(rng)
             if cand is None:
                 continue
-            board = board_of(cand)
-            if board is None:
-                continue
-            found = hardest_state(board, max_moves=max_moves, max_states=max_states)
+            found = rate(cand)
             if found is None:
                 continue
-            if current is not None and found.moves < current.hardest.moves:
-                continue
-            current = _Step(candidate_at(found), found)
             if found.moves >= min_moves and not avoid(found.label):
                 return found
+            if current is not None and found.moves < current.moves:
+                continue
+            current = found
     return None

@@ -1,10 +1,11 @@
 """The generator's families by name, and one batch of riddles with their verified solutions.
 
 :func:`generate` is what ``displace generate FAMILY`` runs: ``count`` riddles,
-each drawn from its own random stream (``seed`` and its number) and, for the
-exact families, climbing from beside the riddle before it (hard boards lie close
-together), so the same seed gives the same riddles, byte for byte; no cluster
-is handed out twice.
+each drawn from random streams of its own (``seed``, its number and, for the
+exact families, the number of the climb) and, for the exact families, mostly
+climbing from beside the riddle before it (hard boards lie close together), so
+the same seed gives the same riddles, byte for byte, whatever the number of
+``jobs``; no cluster is handed out twice.
 Each comes with a :class:`~displace.motion.solution.Solution` that the verifier
 has replayed; for ``rush-hour`` and ``sliding`` it is optimal (the lattice
 engine), for ``polygons`` it is ``auto``'s cleaned-up answer.
@@ -17,13 +18,19 @@ Examples
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import random
-from collections.abc import Iterator
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator
+from concurrent.futures import Future, ProcessPoolExecutor
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
+from typing import Any, NamedTuple
 
-from ..exceptions import UnknownNameError, VerificationError
+from ..exceptions import GeneratorError, UnknownNameError, VerificationError
 from ..lattice.board import compile_board
-from ..lattice.rush_hour import board_string, rush_hour_riddle
+from ..lattice.rush_hour import rush_hour_riddle
 from ..lattice.search import solve as solve_on_lattice
 from ..motion.moves import Move
 from ..motion.sliding_blocks import LATTICE_MODEL
@@ -65,25 +72,28 @@ def generate(
     min_moves: int | None = None,
     max_moves: int | None = None,
     pieces: int | None = None,
-    walls: int = 0,
+    walls: int | None = None,
+    jobs: int = 1,
 ) -> Iterator[Generated]:
     """Yield ``count`` riddles of ``family`` (see :data:`FAMILIES`), reproducible from ``seed``.
 
     ``pieces`` is the number of pieces for ``polygons``; ``walls`` the fixed wall
-    cells of a Rush Hour board.  Raises :class:`~displace.exceptions.UnknownNameError`
-    for an unknown family and :class:`~displace.exceptions.GeneratorError` when a
+    cells of a Rush Hour board (``None``: none, one or two, drawn per board).
+    ``jobs`` processes climb at once for the exact families (each climb is one
+    attempt with a random stream of its own; the first success in the
+    attempts' order is taken), so the riddles are the same whatever the number
+    of jobs.  Raises :class:`~displace.exceptions.UnknownNameError` for an
+    unknown family and :class:`~displace.exceptions.GeneratorError` when a
     riddle cannot be found.
     """
     if family not in FAMILIES:
         raise UnknownNameError(f"unknown family {family!r}; choose from {', '.join(FAMILIES)}")
     least = FAMILIES[family][1] if min_moves is None else min_moves
-    seen: set[str] = set()
-    last: Riddle | None = None  # the previous riddle: the next climb starts beside it
-    width = len(str(count))
-    for k in range(1, count + 1):
-        rng = random.Random(f"{family}:{seed}:{k}")
-        name = f"{family}-{seed}-{k:0{max(width, 2)}d}"
-        if family == "polygons":
+    width = max(len(str(count)), 2)
+    if family == "polygons":
+        for k in range(1, count + 1):
+            rng = random.Random(f"{family}:{seed}:{k}")
+            name = f"{family}-{seed}-{k:0{width}d}"
             found = polygon_riddle(rng, min_moves=least, max_moves=max_moves, pieces=pieces or 5,
                                    name=name)
             riddle = replace(found.riddle, description=(
@@ -91,43 +101,129 @@ def generate(
                 f"backwards from a solved arrangement; auto's verified answer takes {len(found.moves)} moves."
             ))
             yield _finish(name, family, riddle, list(found.moves), optimal=False, states=None)
-            continue
-        if family == "rush-hour":
-            board, moves, states = rush_hour_board(
-                rng, min_moves=least, max_moves=max_moves, walls=walls, avoid=_once(seen),
-                near=None if last is None else board_string(last),
+        return
+    if family == "rush-hour" and walls is not None and not 0 <= walls <= 6:
+        raise GeneratorError(f"a Rush Hour board here has 0 to 6 wall cells, not {walls}")
+    seen: set[str] = set()
+    near: Any = None  # the previous riddle: most climbs start beside it (hard boards lie close together)
+    with _attempts(jobs) as first_success:
+        for k in range(1, count + 1):
+            name = f"{family}-{seed}-{k:0{width}d}"
+            tasks = (
+                _Attempt(family, seed, k, r, least, max_moves, walls,
+                         None if r % FRESH_EVERY == FRESH_EVERY - 1 else near, frozenset(seen))
+                for r in range(ATTEMPTS)
             )
-            riddle = replace(rush_hour_riddle(board, name=name), description=(
-                f"Generated by displace (family rush-hour, seed {seed}, number {k}): board {board}, "
-                f"the hardest position of its cluster of {states} positions; optimum {moves} moves "
-                "(one slide of one vehicle, any length, is one move)."
-            ))
-        else:
-            riddle, moves, states = sliding_riddle(
-                rng, min_moves=least, max_moves=max_moves, avoid=_once(seen), name=name, near=last
-            )
-            riddle = replace(riddle, description=(
-                f"Generated by displace (family sliding, seed {seed}, number {k}): the hardest "
-                f"position of its cluster of {states} positions; optimum {moves} moves (one straight "
-                "slide of one block is one move). The main block M leaves through the bottom centre."
-            ))
-        last = riddle
-        res = solve_on_lattice(compile_board(riddle))
-        if res.cost != moves:  # pragma: no cover - the exploration and the search disagree: a bug
-            raise VerificationError(f"BUG: {name}: explored {moves} moves, solved in {res.cost}")
-        yield _finish(name, family, riddle, list(res.moves), optimal=True, states=states)
+            found = first_success(tasks)
+            if found is None:
+                raise GeneratorError(
+                    f"no {family} riddle of {least}"
+                    + (f" to {max_moves}" if max_moves is not None else " or more")
+                    + f" moves found in {ATTEMPTS} climbs"
+                )
+            thing, moves, states, label = found
+            seen.add(label)
+            near = thing
+            if family == "rush-hour":
+                riddle = replace(rush_hour_riddle(thing, name=name), description=(
+                    f"Generated by displace (family rush-hour, seed {seed}, number {k}): board {thing}, "
+                    f"the hardest position of its cluster of {states} positions; optimum {moves} moves "
+                    "(one slide of one vehicle, any length, is one move)."
+                ))
+            else:
+                riddle = replace(thing, name=name, description=(
+                    f"Generated by displace (family sliding, seed {seed}, number {k}): the hardest "
+                    f"position of its cluster of {states} positions; optimum {moves} moves (one straight "
+                    "slide of one block is one move). The main block M leaves through the bottom centre."
+                ))
+            res = solve_on_lattice(compile_board(riddle))
+            if res.cost != moves:  # pragma: no cover - the exploration and the search disagree: a bug
+                raise VerificationError(f"BUG: {name}: explored {moves} moves, solved in {res.cost}")
+            yield _finish(name, family, riddle, list(res.moves), optimal=True, states=states)
 
 
-def _once(seen: set[str]):
-    """An ``avoid`` that rejects a cluster already handed out and remembers the one it lets pass."""
+#: climbs tried for one riddle of an exact family before giving up
+ATTEMPTS = 200
+#: every this many attempts climbs from a fresh board instead of beside the previous riddle
+FRESH_EVERY = 4
+
+
+class _Attempt(NamedTuple):
+    """One climb of an exact family: its own random stream, what it starts beside, what it avoids."""
+
+    family: str
+    seed: int
+    number: int
+    attempt: int
+    least: int
+    most: int | None
+    walls: int | None
+    near: Any  # a board string, a sliding riddle, or None (a fresh start)
+    seen: frozenset[str]  # the names of the clusters handed out already
+
+
+_Found = tuple[Any, int, int, str]  # board or riddle, moves, cluster size, cluster name
+
+
+def _climb(task: _Attempt) -> _Found | None:
+    """What one climb finds, or ``None`` when it fails."""
+    rng = random.Random(f"{task.family}:{task.seed}:{task.number}:{task.attempt}")
+    passed: list[str] = []
 
     def avoid(label: str) -> bool:
-        if label in seen:
+        if label in task.seen:
             return True
-        seen.add(label)
+        passed.append(label)
         return False
 
-    return avoid
+    try:
+        if task.family == "rush-hour":
+            thing, moves, states = rush_hour_board(
+                rng, min_moves=task.least, max_moves=task.most, walls=task.walls, avoid=avoid,
+                restarts=1, near=task.near,
+            )
+        else:
+            thing, moves, states = sliding_riddle(
+                rng, min_moves=task.least, max_moves=task.most, avoid=avoid, restarts=1,
+                near=task.near,
+            )
+    except GeneratorError:
+        return None
+    return thing, moves, states, passed[-1]
+
+
+@contextmanager
+def _attempts(jobs: int) -> Iterator[Callable[[Iterable[_Attempt]], _Found | None]]:
+    """A runner of attempts that gives the first success in their order, on ``jobs`` processes.
+
+    With more than one job, the next attempts run ahead while an earlier one is
+    still climbing; a success waits for every earlier attempt, and those still
+    running when the answer is known finish unheard, so the answer is the one
+    a single process gives.
+    """
+    if jobs <= 1:
+        yield lambda tasks: next((r for r in map(_climb, tasks) if r is not None), None)
+        return
+    ctx = multiprocessing.get_context("fork" if hasattr(os, "fork") else "spawn")
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=ctx) as pool:
+
+        def first_success(tasks: Iterable[_Attempt]) -> _Found | None:
+            pending: deque[Future] = deque()
+            it = iter(tasks)
+            try:
+                while True:
+                    while len(pending) < jobs and (task := next(it, None)) is not None:
+                        pending.append(pool.submit(_climb, task))
+                    if not pending:
+                        return None
+                    found = pending.popleft().result()
+                    if found is not None:
+                        return found
+            finally:
+                for f in pending:
+                    f.cancel()
+
+        yield first_success
 
 
 def _finish(

@@ -2,13 +2,16 @@
 
 A board is a 36-character string in Fogleman's notation
 (:mod:`displace.lattice.rush_hour`).  A fresh board puts the red car on the third
-row and then cars (2 cells) and trucks (3 cells) on random free cells until
-about a dozen vehicles stand, with optional fixed wall cells; no other
-horizontal vehicle stands on the red car's row (it could never let the red car
-out).  :func:`~displace.generate.climb.climb` then changes the board a vehicle
-at a time and keeps the hardest position of each cluster, so the difficulty is
-exact: the riddle's optimal number of moves, proven by exploring its whole
-cluster, the count of Fogleman's database.
+row, then fixed wall cells (by default none, one or two, drawn: most hard
+boards of Fogleman's database have walls) and then cars (2 cells) and trucks
+(3 cells) on random free cells until 12 to 14 vehicles stand (hard boards have
+many); no other horizontal vehicle stands on the red car's row (it could never
+let the red car out).  :func:`~displace.generate.climb.climb` then changes the
+board a vehicle at a time and keeps the hardest position of each cluster, each
+rated by :func:`~displace.lattice.rush_hour_cluster.rush_hour_cluster` (the
+whole cluster over bit masks), so the difficulty is exact: the riddle's optimal
+number of moves, proven by exploring its whole cluster, the count of Fogleman's
+database.
 
 Examples
 --------
@@ -25,18 +28,24 @@ from __future__ import annotations
 
 import random
 from collections.abc import Callable
+from functools import lru_cache
 
 from ..exceptions import GeneratorError
-from ..lattice.board import Board, compile_board
-from ..lattice.rush_hour import EXIT_ROW, SIZE, board_string, rush_hour_riddle
-from .climb import Hardest, climb
+from ..lattice.rush_hour import EXIT_ROW, SIZE
+from ..lattice.rush_hour_cluster import canonical_board, rush_hour_cluster
+from .climb import Rated, climb
 
-__all__ = ["VEHICLES", "rush_hour_board"]
+__all__ = ["MAX_STATES", "VEHICLES", "WALLS", "rush_hour_board"]
 
 #: the number of vehicles a fresh board gets (the red car included), drawn uniformly
-VEHICLES = (11, 14)
+VEHICLES = (12, 14)
+#: the wall cells of a fresh board when the caller does not fix them, drawn with these weights
+#: (about the shares among the database's boards of 30 moves or more: 18 %, 40 %, 42 %)
+WALLS = {0: 18, 1: 40, 2: 42}
 #: clusters of more positions than this are not explored to the end (hard boards have a few thousand)
-MAX_STATES = 12_000
+MAX_STATES = 8_000
+#: candidate boards whose ratings a process keeps (a rating is a pure function of the board)
+RATED_CACHE = 50_000
 #: the share of trucks among the other vehicles (the classic set: 4 trucks and 11 cars)
 TRUCK_SHARE = 0.27
 _LETTERS = "BCDEFGHIJKLMNOPQRSTUVWYZ"  # every capital but A (the red car) and X (not a wall here)
@@ -68,14 +77,15 @@ def _add_vehicle(rng: random.Random, grid: list[str]) -> bool:
     return False
 
 
-def _fresh(walls: int) -> Callable[[random.Random], str]:
+def _fresh(walls: int | None) -> Callable[[random.Random], str]:
     def fresh(rng: random.Random) -> str:
         grid = ["o"] * (SIZE * SIZE)
         col = rng.randrange(SIZE - 2)
         for k in _cells(col, EXIT_ROW, 2, True):
             grid[k] = "A"
         free = [k for k in range(SIZE * SIZE) if grid[k] == "o" and k // SIZE != EXIT_ROW]
-        for k in rng.sample(free, walls):
+        count = walls if walls is not None else rng.choices(list(WALLS), list(WALLS.values()))[0]
+        for k in rng.sample(free, count):
             grid[k] = "x"
         for _ in range(rng.randint(*VEHICLES) - 1):
             _add_vehicle(rng, grid)
@@ -97,12 +107,22 @@ def _mutate(rng: random.Random, board: str) -> str | None:
     return "".join(grid) if _add_vehicle(rng, grid) else None
 
 
-def _board_of(board: str) -> Board | None:
-    return compile_board(rush_hour_riddle(board))
+def _rater(max_moves: int | None) -> Callable[[str], Rated[str] | None]:
+    """A climb's ``rate``: the board's whole cluster, named by its hardest position's canonical board."""
+    return lambda board: _rated(canonical_board(board), max_moves)
 
 
-def _board_at(found: Hardest) -> str:
-    return board_string(found.board.riddle_at(found.key))
+@lru_cache(maxsize=RATED_CACHE)
+def _rated(board: str, max_moves: int | None) -> Rated[str] | None:
+    """The rating of a canonical board (a climb draws the same candidate again and again: a third are repeats)."""
+    cluster = rush_hour_cluster(board, max_states=MAX_STATES)
+    if cluster is None:
+        return None
+    hardest = cluster.hardest(max_moves)
+    if not hardest:
+        return None
+    moves, _ = cluster.farthest(max_moves)
+    return Rated(hardest[0], moves, cluster.size, hardest[0])
 
 
 def rush_hour_board(
@@ -110,32 +130,32 @@ def rush_hour_board(
     *,
     min_moves: int,
     max_moves: int | None = None,
-    walls: int = 0,
+    walls: int | None = None,
     avoid: Callable[[str], bool] = lambda _: False,
     restarts: int = 200,
     near: str | None = None,
 ) -> tuple[str, int, int]:
     """A board with an optimum of ``min_moves`` to ``max_moves`` moves: ``(board, moves, cluster size)``.
 
-    The board is the hardest position of its cluster within ``max_moves``
-    (letters renamed in reading order, as in Fogleman's database).  ``avoid`` is
-    given each candidate cluster's name (:func:`~displace.generate.climb.label`)
-    and rejects those already handed out; the first climb starts beside the
-    board ``near`` when one is given.  Raises
+    The board is the hardest position of its cluster within ``max_moves``, its
+    vehicles lettered in reading order
+    (:func:`~displace.lattice.rush_hour_cluster.canonical_board`; the first such
+    board in alphabetical order when several are as hard): also the cluster's
+    name, which ``avoid`` is given to reject clusters already handed out.
+    ``walls`` fixes the wall cells of fresh boards (``None``: drawn, see
+    :data:`WALLS`); the first climb starts beside the board ``near`` when one
+    is given (and keeps its walls).  Raises
     :class:`~displace.exceptions.GeneratorError` when ``restarts`` climbs all fail
     (a ``min_moves`` beyond what 6×6 boards reach: 51 without walls, 60 with).
     """
-    if not 0 <= walls <= 6:
+    if walls is not None and not 0 <= walls <= 6:
         raise GeneratorError(f"a Rush Hour board here has 0 to 6 wall cells, not {walls}")
     found = climb(
         rng,
         fresh=_fresh(walls),
         mutate=_mutate,
-        board_of=_board_of,
-        candidate_at=_board_at,
+        rate=_rater(max_moves),
         min_moves=min_moves,
-        max_moves=max_moves,
-        max_states=MAX_STATES,
         avoid=avoid,
         restarts=restarts,
         near=near,
@@ -146,17 +166,4 @@ def rush_hour_board(
             + (f" to {max_moves}" if max_moves is not None else " or more")
             + f" moves found in {restarts} climbs"
         )
-    return _lettered(_board_at(found)), found.moves, found.states
-
-
-def _lettered(board: str) -> str:
-    """The board with its vehicles other than the red car lettered B, C, … in reading order.
-
-    >>> _lettered("ooZoooooZoooAAZooooooooooooooooooooo")
-    'ooBoooooBoooAABooooooooooooooooooooo'
-    """
-    names = {"o": "o", "x": "x", "A": "A"}
-    for ch in board:
-        if ch not in names:
-            names[ch] = _LETTERS[len(names) - 3]
-    return "".join(names[ch] for ch in board)
+    return found.candidate, found.moves, found.states

@@ -28,7 +28,7 @@ from collections.abc import Callable
 from ..exceptions import GeneratorError
 from ..lattice.board import Board, compile_board
 from ..riddle.riddle import Piece, Riddle, Target
-from .climb import Hardest, climb
+from .climb import Hardest, climb, on_lattice
 
 __all__ = ["SHAPES", "sliding_riddle"]
 
@@ -164,11 +164,8 @@ def sliding_riddle(
         rng,
         fresh=_fresh(width, height),
         mutate=_mutator(width, height),
-        board_of=board_of,
-        candidate_at=layout_at,
+        rate=on_lattice(board_of, layout_at, max_moves=max_moves, max_states=MAX_STATES),
         min_moves=min_moves,
-        max_moves=max_moves,
-        max_states=MAX_STATES,
         avoid=avoid,
         restarts=restarts,
         near=None if near is None else _layout_of(near),
@@ -179,6 +176,6 @@ def sliding_riddle(
             + (f" to {max_moves}" if max_moves is not None else " or more")
             + f" moves found in {restarts} climbs"
         )
-    layout = layout_at(found)
+    layout = found.candidate
     riddle = _riddle(width, height, (layout[0], *sorted(layout[1:])), name)
     return riddle, found.moves, found.states

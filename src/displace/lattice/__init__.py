@@ -11,6 +11,8 @@ import it.
   unsolvable: ``lattice-exhausted``) and :func:`explore` (a whole cluster with
   each state's distance to the goal);
 * :mod:`~displace.lattice.rush_hour` — Fogleman's 36-character boards as riddles and back;
+* :mod:`~displace.lattice.rush_hour_cluster` — a Rush Hour board's whole cluster over bit
+  masks, each position's distance to the exit (what the generator rates boards with);
 * :mod:`~displace.lattice.tiles` — the 8-puzzle and its kin as riddles.
 
 Examples
