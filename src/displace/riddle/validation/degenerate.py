@@ -193,7 +193,7 @@ def polygon_problems(path: str, what: str, points: Sequence[Point], eps: float) 
     if len(short) > _MAX_REPORTED:
         more = f"and {len(short) - _MAX_REPORTED} more edges of {what} are that short"
         problems.append(Problem("error", path, more))
-    if short or is_strictly_convex(ring):
+    if short or is_strictly_convex(arr):
         # a convex polygon pinches only where it is narrow or has a short edge: both refused
         return problems
     found = pinches(arr, w)

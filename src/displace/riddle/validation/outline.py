@@ -35,13 +35,13 @@ def check_polygon(path: str, points: Any) -> tuple[Any, list[Problem]]:
     dedup = [p for k, p in enumerate(pts) if p != pts[k - 1]] if len(pts) > 1 else pts
     if len(set(dedup)) < 3:
         return None, [Problem("error", path, f"fewer than 3 distinct vertices ({len(set(pts))})")]
-    ring = shapely.linearrings(np.asarray(dedup, dtype=float))  # arrays: fast for 2000 vertices
-    poly = shapely.Polygon(ring)
+    arr = np.asarray(dedup, dtype=float)  # one array for every check: fast for 2000 vertices
+    poly = shapely.Polygon(shapely.linearrings(arr))
     x0, y0, x1, y1 = poly.bounds
     extent = max(math.hypot(x1 - x0, y1 - y0), 1e-300)
-    simple = simple_without_crossing(dedup)  # convex, or GEOS says so: the fast common case
+    simple = simple_without_crossing(arr)  # convex, or GEOS says so: the fast common case
     crossing = None if simple else first_self_intersection(dedup)
-    if crossing is None and abs(signed_area(dedup)) <= 1e-12 * extent * extent:
+    if crossing is None and abs(signed_area(arr)) <= 1e-12 * extent * extent:
         return None, [Problem("error", path, "zero area (all vertices on one line)")]
     if crossing is not None:
         i, j, (x, y) = crossing
