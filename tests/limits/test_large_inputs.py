@@ -15,7 +15,7 @@ import pytest
 
 from displace import solve
 from displace.riddle.format import MAX_FILE_BYTES, MAX_PIECES, MAX_VERTICES, MAX_WALLS
-from displace.riddle.io import _from_text, loads
+from displace.riddle.io import _from_text, load, loads
 from displace.search import Budget
 from displace.search.budget import rss_mb
 
@@ -65,6 +65,16 @@ def test_solve_keeps_its_limits(large):
     assert took <= ALLOWED, (took, sol.stats)
     assert sol.status in ("solved", "gave_up"), sol.stats
     assert rss_mb() - before <= MEMORY + 100
+
+
+def test_overlapping_walls_keep_the_limit():
+    # found by the fuzzer (seed 1, case 63599: the spiral with 2,000 tiny walls): one GEOS
+    # buffer of the bar's overlapping C-obstacles ran seconds past the limit in one call;
+    # the planner now unites that many the cascaded way (cspace.space.QUICK_UNION_MAX)
+    riddle = load(Path(__file__).with_name("overlapping-walls.json"))
+    t0 = time.perf_counter()
+    sol = solve(riddle, budget=Budget(seconds=1.0))
+    assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2 + 0.5, sol.stats
 
 
 @pytest.mark.parametrize("what", ["pieces", "walls", "vertices", "bytes"])

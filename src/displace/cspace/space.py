@@ -55,6 +55,13 @@ State = tuple[Pose, ...]
 Point = tuple[float, float]
 
 _CACHE = 256  # free regions kept per piece (oldest dropped first)
+QUICK_UNION_MAX = 64
+"""C-obstacles beyond which the free region is never one zero-width buffer (``quick_union``).
+
+GEOS's buffer of a polygon whose holes overlap grows about quadratically with
+them, and one GEOS call cannot be interrupted by a time limit: 800 overlapping
+C-obstacles took 0.99 s that way against 0.057 s by the cascaded union (25: 12
+against 4 ms).  Up to 64 even the worst overlap costs tens of milliseconds."""
 _POLYGON = 3  # shapely's type id of a Polygon
 #: How far (a fraction of the tolerance) ``free(..., touching=True)`` erodes the C-obstacles.
 TOUCH = 1e-3
@@ -149,7 +156,8 @@ class PieceSpace:
         and the kernel checks alike (no decomposition; conservative too: a motion
         clear of the hulls is clear of the walls).
     quick_union : for planning only: when every static C-obstacle is the sum of a whole
-        convex wall (or frame slab) and a one-part piece, take the free region as GEOS's
+        convex wall (or frame slab) and a one-part piece, and there are at most
+        :data:`QUICK_UNION_MAX` of them, take the free region as GEOS's
         buffer of distance 0 of the border with the C-obstacles as holes (union and
         difference at once, about twice as fast there as the cascaded union; far slower
         where the sums of a decomposed wall's parts overlap along their shared
@@ -279,7 +287,7 @@ class PieceSpace:
             # the anchor is where some point of the piece (its first vertex) is inside the border
             r0 = parts[0, 0]
             inside = shapely.transform(self._border, lambda xy: xy - r0)
-            if self._buffer_union:
+            if self._buffer_union and len(sums) <= QUICK_UNION_MAX:
                 # one buffer of distance 0 of the border with every C-obstacle as a hole: the
                 # depth rule keeps what lies inside the border and in no hole, the difference
                 holes = shapely.get_exterior_ring(sums)
