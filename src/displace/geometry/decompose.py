@@ -171,4 +171,14 @@ def outside_parts(border: ArrayLike, margin: float) -> list[Array]:
         if (i + 1) % len(p) != j:  # a pocket: the border chain i -> j under this hull edge
             chain = [k % len(p) for k in range(i, j + (len(p) if j < i else 0) + 1)]
             parts.extend(convex_parts(p[chain]))
-    return parts
+    return [part for part in parts if _has_interior(part)]
+
+
+def _has_interior(part: Array) -> bool:
+    """Whether a part keeps an area once normalised: a sliver a needle of the border leaves has none,
+    and nothing can overlap it."""
+    try:
+        normalized(part)
+    except ValueError:
+        return False
+    return True
