@@ -91,7 +91,8 @@ def convex_parts(points: ArrayLike) -> list[Array]:
     p = normalized(points)
     if is_convex(p):
         return [readonly(p)]
-    return [readonly(normalized(p[part])) for part in merge_triangles(p, triangulate(p))]
+    parts = (_normalized_part(p[part]) for part in merge_triangles(p, triangulate(p)))
+    return [readonly(part) for part in parts if part is not None]
 
 
 def _convex_corner(p: list[list[float]], ring: list[int], k: int, slack: float) -> bool:
@@ -171,14 +172,13 @@ def outside_parts(border: ArrayLike, margin: float) -> list[Array]:
         if (i + 1) % len(p) != j:  # a pocket: the border chain i -> j under this hull edge
             chain = [k % len(p) for k in range(i, j + (len(p) if j < i else 0) + 1)]
             parts.extend(convex_parts(p[chain]))
-    return [part for part in parts if _has_interior(part)]
+    return [part for part in parts if _normalized_part(part) is not None]
 
 
-def _has_interior(part: Array) -> bool:
-    """Whether a part keeps an area once normalised: a sliver a needle of the border leaves has none,
-    and nothing can overlap it."""
+def _normalized_part(part: Array) -> Array | None:
+    """The part normalised, or ``None`` when it keeps no area (a sliver a needle leaves among
+    the triangles): nothing can overlap it, and the other parts cover the rest."""
     try:
-        normalized(part)
+        return normalized(part)
     except ValueError:
-        return False
-    return True
+        return None
