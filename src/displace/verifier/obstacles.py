@@ -92,24 +92,25 @@ class Obstacles:
             obs_idx, reg_idx = tree.query(obstacles, predicate="intersects")
             for j in np.unique(obs_idx):
                 cand = region[reg_idx[obs_idx == j]]
-                overlap = _union_of_areas(shapely.intersection(cand, obstacles[j]))
-                counts, area, depth = judge(overlap, self.eps, perimeter)
+                pieces = _with_area(shapely.intersection(cand, obstacles[j]))
+                counts, area, depth = judge(shapely.union_all(pieces), self.eps, perimeter, pieces)
                 if counts:
                     found.append(Hit(kinds[j], ids[j], area, depth))
         outside = region[~shapely.within(region, self.border)]
         if len(outside):
-            overlap = _union_of_areas(shapely.difference(outside, self.border))
-            counts, area, depth = judge(overlap, self.eps, perimeter)
+            pieces = _with_area(shapely.difference(outside, self.border))
+            counts, area, depth = judge(shapely.union_all(pieces), self.eps, perimeter, pieces)
             if counts:
                 found.append(Hit("border", "", area, depth))
         return found
 
 
-def _union_of_areas(pieces: NDArray[np.object_]) -> shapely.Geometry:
-    """The union of the pieces that have an area.
+def _with_area(pieces: NDArray[np.object_]) -> NDArray[np.object_]:
+    """The pieces of an overlap that have an area.
 
     Touching leaves lines and points, which add nothing to an overlap's area or
-    thickness; leaving them out first matters, because GEOS takes seconds to node
-    hundreds of collinear segments (a many-sided piece sliding along a wall).
+    thickness; leaving them out before the union matters, because GEOS takes
+    seconds to node hundreds of collinear segments (a many-sided piece sliding
+    along a wall).
     """
-    return shapely.union_all(pieces[shapely.area(pieces) > 0.0])
+    return pieces[shapely.area(pieces) > 0.0]

@@ -14,7 +14,10 @@ wedge (a corner of a piece turned by a hair, pushed into a wall) is twice as
 deep as that at its thick end, so a wedge up to 2 eps deep passed the thickness
 rule (issue 15: a clean-up shortcut the kernel would never make).  Its depth is
 the diameter of its largest inscribed circle (GEOS), measured only for the
-components whose thickness leaves the question open; the slack is what two
+components whose thickness leaves the question open, on the union and on each
+overlap it was made of (a part's circle fits in the union too, and GEOS finds a
+long thin wedge's circle on the part where it misses it on a union with extra
+vertices: issue 15, fuzz seed 1 case 67702, 1.77 eps against 1.14); the slack is what two
 grazes of the kernel, each at most eps deep, reach where they meet at a corner
 (an L whose inscribed circle is about 1.17 eps across).
 
@@ -28,6 +31,9 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
+import numpy as np
 import shapely
 
 __all__ = ["CORNER_SLACK", "corner_depth", "judge", "measure", "significant"]
@@ -71,12 +77,16 @@ def significant(area: float, depth: float, eps: float, perimeter: float) -> bool
     return area > eps * perimeter or depth > eps
 
 
-def corner_depth(region: shapely.Geometry, eps: float) -> float:
+def corner_depth(
+    region: shapely.Geometry, eps: float, pieces: Sequence[shapely.Geometry] = ()
+) -> float:
     """The depth of the deepest wedge of ``region`` the thickness rule leaves open, else 0.
 
-    Only components whose thickness lies between ``CORNER_SLACK × eps / 2`` and eps
-    are measured: below, even a wedge (twice its thickness deep) is shallow enough;
-    above, the thickness rule has decided.
+    ``pieces`` are the overlaps whose union ``region`` is, if it is one: each is
+    measured too, as a lower bound of the union's depth. Only components whose
+    thickness lies between ``CORNER_SLACK × eps / 2`` and eps are measured: below,
+    even a wedge (twice its thickness deep) is shallow enough; above, the
+    thickness rule has decided.
 
     Examples
     --------
@@ -86,7 +96,7 @@ def corner_depth(region: shapely.Geometry, eps: float) -> float:
     >>> corner_depth(shapely.box(0, 0, 1, 1e-5), eps=1.2e-5)    # a strip: its thickness says it
     0.0
     """
-    parts = shapely.get_parts(region)
+    parts = np.concatenate([shapely.get_parts(region), shapely.get_parts(list(pieces))])
     areas = shapely.area(parts)
     keep = areas > 0.0
     if not keep.any():
@@ -102,10 +112,16 @@ def corner_depth(region: shapely.Geometry, eps: float) -> float:
     return float(diameters.max()) if diameters.max() > CORNER_SLACK * eps else 0.0
 
 
-def judge(region: shapely.Geometry, eps: float, perimeter: float) -> tuple[bool, float, float]:
+def judge(
+    region: shapely.Geometry,
+    eps: float,
+    perimeter: float,
+    pieces: Sequence[shapely.Geometry] = (),
+) -> tuple[bool, float, float]:
     """``(significant, area, depth)`` of an overlap region by the whole rule above.
 
-    ``depth`` is the larger of the thickness and the depth of a deep wedge.
+    ``depth`` is the larger of the thickness and the depth of a deep wedge;
+    ``pieces``, the overlaps ``region`` is the union of, as for :func:`corner_depth`.
 
     Examples
     --------
@@ -117,5 +133,5 @@ def judge(region: shapely.Geometry, eps: float, perimeter: float) -> tuple[bool,
     area, depth = measure(region)
     if significant(area, depth, eps, perimeter):
         return True, area, depth
-    corner = corner_depth(region, eps)
+    corner = corner_depth(region, eps, pieces)
     return corner > 0.0, area, max(depth, corner)
