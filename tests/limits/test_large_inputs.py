@@ -99,3 +99,14 @@ def test_one_past_the_limit_is_refused_with_its_path(what):
     riddle, problems = _from_text(json.dumps(doc))
     assert riddle is None
     assert any(p.path == path and words in p.message for p in problems), problems
+
+
+def test_a_turn_of_a_piece_of_many_edges_keeps_the_limit():
+    # found by the fuzzer (seed 1, case 38: the piano bar given 2,000 vertices): the
+    # verifier checked 500 samples of its turn at once, a million polygons in GEOS calls
+    # that ran past the deadline; a chunk is now bounded by edges (sweep.TURN_CHUNK_EDGES)
+    riddle = load(Path(__file__).with_name("many-vertex-bar-turn.json"))
+    t0 = time.perf_counter()
+    sol = solve(riddle, budget=Budget(seconds=1.0))
+    assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2, sol.stats
+    assert sol.status in ("solved", "gave_up"), sol.stats

@@ -32,6 +32,7 @@ from ..riddle.pose import Pose, place
 
 __all__ = [
     "TURN_CHUNK",
+    "TURN_CHUNK_EDGES",
     "convex_parts",
     "parts_at",
     "slide_hulls",
@@ -42,6 +43,8 @@ __all__ = [
 
 #: samples per chunk of a long turn: bounds the memory and the time of one check
 TURN_CHUNK = 500
+#: edges of parts per chunk (samples × parts × edges): a piece of many edges takes fewer samples
+TURN_CHUNK_EDGES = 40_000
 
 Point = tuple[float, float]
 Parts = NDArray[np.float64]  # shape (parts, vertices per part, 2)
@@ -120,9 +123,12 @@ def turn_chunks(
 ) -> list[tuple[float, float]]:
     """A turn cut into ``(start, degrees)`` pieces of at most :data:`TURN_CHUNK` samples each.
 
-    Checked one after the other, the pieces cover the same sweep at the same
-    resolution; no piece is a full turn unless the whole turn is.  No parts: nothing
-    to check.
+    A piece of many edges takes fewer samples per chunk, at most
+    :data:`TURN_CHUNK_EDGES` edges turned in all, each a polygon of the cover
+    (a bar of 2,000 vertices: one chunk of 500 samples was a million polygons,
+    built and checked in GEOS calls that ran past the deadline).  Checked one after the
+    other, the pieces cover the same sweep at the same resolution; no piece is a
+    full turn unless the whole turn is.  No parts: nothing to check.
 
     Examples
     --------
@@ -131,11 +137,14 @@ def turn_chunks(
     [(0.0, 90.0)]
     >>> len(turn_chunks(square, (0.0, 0.0), 90.0, 1e-9))   # 52,523 samples
     106
+    >>> len(turn_chunks(np.repeat(square, 2500, axis=0), (0.0, 0.0), 90.0, 1e-3))  # 53 samples
+    14
     """
     if len(parts) == 0:
         return []
     radius = float(np.sqrt(((parts - np.asarray(centre, dtype=float)) ** 2).sum(axis=-1)).max())
-    k = max(1, math.ceil(turn_samples(radius, degrees, eps) / TURN_CHUNK))
+    per_chunk = min(TURN_CHUNK, max(1, TURN_CHUNK_EDGES // (parts.shape[0] * parts.shape[1])))
+    k = max(1, math.ceil(turn_samples(radius, degrees, eps) / per_chunk))
     return [(j * degrees / k, degrees / k) for j in range(k)]
 
 
