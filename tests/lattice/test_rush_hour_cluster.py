@@ -118,3 +118,43 @@ def test_canonical_boards_name_one_position_whatever_its_letters():
     a = "ooZoooooZoooAAZooooooooooooooooooooo"
     b = "ooQoooooQoooAAQooooooooooooooooooooo"
     assert canonical_board(a) == canonical_board(b) == "ooBoooooBoooAABooooooooooooooooooooo"
+
+
+def _random_boards(count: int, seed: int) -> list[str]:
+    """Boards of 8 to 14 vehicles and 0 to 2 walls, as the generator draws them."""
+    from displace.generate.rush_hour import _fresh
+
+    rng = random.Random(seed)
+    return [_fresh(rng.choice([None, 0]))(rng) for _ in range(count)]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_compiled_passes_find_the_python_passes_cluster(seed):
+    """Same positions, distances, moves out and solved positions; the same limit."""
+    pytest.importorskip("numba")
+    from displace.lattice.rush_hour_cluster import _compiled_passes, _passes
+    from displace.lattice.rush_hour_kernel import kernel
+
+    explore = kernel()
+    for board in BOARDS + _random_boards(25, seed):
+        layout = RushHourLayout.of(board)
+        start, out = layout.key_of(board), 6 - layout.vehicles[0][2]
+        for limit in (None, 300):
+            py = _passes(layout, start, out, limit)
+            cc = _compiled_passes(explore, layout, start, out, limit)
+            assert (py is None) == (cc is None), (board, limit)
+            if py is None:
+                continue
+            assert dict(zip(py[0].tolist(), py[1].tolist(), strict=True)) == dict(
+                zip(cc[0].tolist(), cc[1].tolist(), strict=True)
+            ), board
+            assert py[2:] == cc[2:], board
+
+
+def test_without_numba_the_python_passes_answer(monkeypatch):
+    import displace.lattice.rush_hour_cluster as module
+
+    monkeypatch.setattr(module, "kernel", lambda: None)
+    c = rush_hour_cluster(BOARDS[0])
+    assert (c.size, c.radius, c.moves_from_start, c.solved, c.edges) == (4780, 51, 51, 199, 37382)
+    assert rush_hour_cluster(BOARDS[0], max_states=4779) is None

@@ -13,6 +13,7 @@ import it.
 * :mod:`~displace.lattice.rush_hour` — Fogleman's 36-character boards as riddles and back;
 * :mod:`~displace.lattice.rush_hour_cluster` — a Rush Hour board's whole cluster over bit
   masks, each position's distance to the exit (what the generator rates boards with);
+* :mod:`~displace.lattice.rush_hour_kernel` — its two passes compiled by numba (optional);
 * :mod:`~displace.lattice.tiles` — the 8-puzzle and its kin as riddles.
 
 Examples

@@ -37,13 +37,17 @@ True
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from functools import cache
+from functools import cache, cached_property, lru_cache
 from types import MappingProxyType
 from typing import Any
 
+import numpy as np
+from numpy.typing import NDArray
+
 from .rush_hour import EXIT_ROW, SIZE, vehicles
+from .rush_hour_kernel import kernel
 
 __all__ = ["RushHourCluster", "RushHourLayout", "canonical_board", "rush_hour_cluster"]
 
@@ -195,22 +199,37 @@ def _slides(
 class RushHourCluster:
     """Every position reachable from a board, with each one's optimal number of moves to the exit.
 
-    ``distance`` maps each position's int (see :class:`RushHourLayout`) to its
-    optimum; it is empty when no position of the cluster is solved (the red car
-    cannot get out).  ``radius`` is the greatest optimum in the cluster.
+    ``positions`` holds each position's int (see :class:`RushHourLayout`) and
+    ``distances`` its optimum, ``-1`` for every position when none of the cluster
+    is solved (the red car cannot get out); both read-only arrays.  ``distance``
+    is the same as a mapping of the solvable positions.  ``radius`` is the
+    greatest optimum in the cluster.
     """
 
     layout: RushHourLayout
     start: int
-    distance: Mapping[int, int]
-    size: int
+    positions: NDArray[np.uint64]
+    distances: NDArray[np.int16]
     solved: int  # solved positions in the cluster
     edges: int  # moves out of the cluster's positions, all counted (twice the graph's edges)
 
     @property
+    def size(self) -> int:
+        """The number of positions in the cluster."""
+        return len(self.positions)
+
+    @cached_property
+    def distance(self) -> Mapping[int, int]:
+        """Position's int → its optimum, for the positions from which the exit can be reached."""
+        ok = self.distances >= 0
+        return MappingProxyType(
+            dict(zip(self.positions[ok].tolist(), self.distances[ok].tolist(), strict=True))
+        )
+
+    @property
     def radius(self) -> int | None:
         """The greatest optimum of a position in the cluster (``None`` when none is solvable)."""
-        return max(self.distance.values()) if self.distance else None
+        return int(self.distances.max()) if self.solved else None
 
     @property
     def moves_from_start(self) -> int | None:
@@ -219,11 +238,13 @@ class RushHourCluster:
 
     def farthest(self, max_moves: int | None = None) -> tuple[int, int]:
         """``(optimum, count)``: the greatest optimum of a position (at most ``max_moves``) and how many have it."""
-        best, count = 0, 0
-        for d in self.distance.values():
-            if (max_moves is None or d <= max_moves) and d >= best:
-                best, count = d, (count + 1 if d == best else 1)
-        return best, count
+        d = self.distances[self.distances >= 0]
+        if max_moves is not None:
+            d = d[d <= max_moves]
+        if not len(d):
+            return 0, 0
+        best = int(d.max())
+        return best, int((d == best).sum())
 
     def hardest(self, max_moves: int | None = None) -> tuple[str, ...]:
         """The canonical boards (:func:`canonical_board`) at the greatest optimum (at most ``max_moves``), sorted."""
@@ -231,7 +252,8 @@ class RushHourCluster:
         if best == 0:
             return ()
         board = self.layout.board
-        return tuple(sorted({canonical_board(board(s)) for s, d in self.distance.items() if d == best}))
+        at = self.positions[self.distances == best].tolist()
+        return tuple(sorted({canonical_board(board(s)) for s in at}))
 
 
 def rush_hour_cluster(board: str, *, max_states: int | None = None) -> RushHourCluster | None:
@@ -240,11 +262,73 @@ def rush_hour_cluster(board: str, *, max_states: int | None = None) -> RushHourC
     Raises ``ValueError`` for a malformed board (see
     :func:`~displace.lattice.rush_hour.vehicles`).  A horizontal vehicle other
     than the red car on the red car's row is allowed (no position of such a
-    cluster is solved when it stands right of the red car).
+    cluster is solved when it stands right of the red car).  The two passes run
+    compiled when numba is installed (:mod:`.rush_hour_kernel`), else in Python;
+    the cluster is the same.
     """
     layout = RushHourLayout.of(board)
-    moves = layout.moves()
+    _, red_horizontal, red_length, red_line = layout.vehicles[0]
+    assert red_horizontal and red_line == EXIT_ROW
     start = layout.key_of(board)
+    explore = kernel()
+    if explore is None:
+        found = _passes(layout, start, SIZE - red_length, max_states)
+    else:
+        found = _compiled_passes(explore, layout, start, SIZE - red_length, max_states)
+    if found is None:
+        return None
+    positions, distances, edges, solved = found
+    positions.flags.writeable = False
+    distances.flags.writeable = False
+    return RushHourCluster(layout, start, positions, distances, solved, edges)
+
+
+#: positions a compiled exploration first makes room for when it is given no limit
+_FIRST_CAPACITY = 1 << 14
+
+
+def _compiled_passes(
+    explore: Callable[..., Any], layout: RushHourLayout, start: int, out: int, max_states: int | None
+) -> tuple[NDArray[np.uint64], NDArray[np.int16], int, int] | None:
+    """Both passes by the compiled kernel; without a limit, room is doubled until the cluster fits."""
+    own, last = _own_cells(layout.vehicles)
+    occupied = np.uint64(layout.occupied(start))
+    if max_states is not None and max_states < 1:
+        return None
+    capacity = max_states if max_states is not None else _FIRST_CAPACITY
+    while True:
+        positions, distances, edges, solved = explore(
+            own, last, np.uint64(start), occupied, np.uint64(out), capacity
+        )
+        if edges >= 0:
+            return positions, distances, int(edges), int(solved)
+        if max_states is not None:
+            return None
+        capacity *= 2
+
+
+@lru_cache(maxsize=4096)
+def _own_cells(
+    vehicles: tuple[tuple[str, bool, int, int], ...],
+) -> tuple[NDArray[np.uint64], NDArray[np.int64]]:
+    """The kernel's ``own`` (cells of vehicle ``i`` at offset ``p``) and ``last`` (its largest offset)."""
+    own = np.zeros((len(vehicles), SIZE - 1), dtype=np.uint64)
+    last = np.zeros(len(vehicles), dtype=np.int64)
+    for i, (_, horizontal, length, line) in enumerate(vehicles):
+        last[i] = SIZE - length
+        step, first = (1, line * SIZE) if horizontal else (SIZE, line)
+        for p in range(SIZE - length + 1):
+            own[i, p] = sum(1 << (first + (p + j) * step) for j in range(length))
+    own.flags.writeable = False
+    last.flags.writeable = False
+    return own, last
+
+
+def _passes(
+    layout: RushHourLayout, start: int, out: int, max_states: int | None
+) -> tuple[NDArray[np.uint64], NDArray[np.int16], int, int] | None:
+    """Both passes in Python, over dicts and the slide tables of :func:`_slides`."""
+    moves = layout.moves()
     limit = max_states if max_states is not None else -1
 
     # first pass: the cluster, depth-first (a stack is the cheapest), each
@@ -270,9 +354,6 @@ def rush_hour_cluster(board: str, *, max_states: int | None = None) -> RushHourC
         if len(graph) > limit >= 0:
             return None
 
-    _, red_horizontal, red_length, red_line = layout.vehicles[0]
-    assert red_horizontal and red_line == EXIT_ROW
-    out = SIZE - red_length
     frontier = sorted(s for s in graph if s & _MASK == out)
     distance = dict.fromkeys(frontier, 0)
     solved, level = len(frontier), 0
@@ -287,4 +368,6 @@ def rush_hour_cluster(board: str, *, max_states: int | None = None) -> RushHourC
                     distance[t] = level
                     add(t)
         frontier = nxt
-    return RushHourCluster(layout, start, MappingProxyType(distance), len(graph), solved, edges)
+    positions = np.fromiter(graph, dtype=np.uint64, count=len(graph))
+    distances = np.array([distance.get(s, -1) for s in graph], dtype=np.int16)
+    return positions, distances, edges, solved
