@@ -82,3 +82,21 @@ def test_rush_hour_walls_fixed_or_drawn():
     drawn = {board_string(g.riddle).count("x") for g in generate("rush-hour", count=6, seed=3,
                                                                      min_moves=8)}
     assert drawn <= {0, 1, 2}
+
+
+def test_the_same_riddles_with_or_without_the_compiled_explorer(monkeypatch):
+    """numba only makes the ratings faster: the clusters, so the boards, are the same."""
+    from displace.generate.rush_hour import _rated
+    from displace.lattice import rush_hour_kernel
+
+    pytest.importorskip("numba")
+    files = []
+    for pure in ("0", "1"):
+        monkeypatch.setenv(rush_hour_kernel.PURE_PYTHON_ENV, pure)
+        rush_hour_kernel.kernel.cache_clear()
+        _rated.cache_clear()
+        files.append([(dumps(g.riddle), g.solution.dumps())
+                      for g in generate("rush-hour", count=2, seed=5, min_moves=16)])
+    rush_hour_kernel.kernel.cache_clear()
+    _rated.cache_clear()
+    assert files[0] == files[1]
