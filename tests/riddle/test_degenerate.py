@@ -104,3 +104,43 @@ def read_problems_text(text: str):
     from displace.riddle.io import _from_text
 
     return _from_text(text)
+
+
+@pytest.mark.parametrize("where", ["border", "piece", "target"])
+def test_a_coordinate_beyond_the_limit_is_refused_quietly(tmp_path, where):
+    """1e300 across once made validation overflow (warnings, then a GEOS exception)."""
+    import warnings
+
+    doc = json.loads(json.dumps(BASE))
+    if where == "border":
+        doc["border"][2] = [1e300, 1e300]
+        path = "border[2][0]"
+    elif where == "piece":
+        doc["pieces"][1]["polygon"][0] = [-2e15, 1.0]
+        path = "pieces[1].polygon[0][0]"
+    else:
+        doc["targets"][0]["anchor"] = [5.0, 1e16]
+        path = "targets[0].anchor[1]"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        riddle, problems = _problems(doc, tmp_path)
+    assert riddle is None
+    assert any(p.path == path and "beyond ±1e+15" in p.message for p in problems), problems
+
+
+def test_coordinates_up_to_the_limit_are_read(tmp_path):
+    doc = json.loads(json.dumps(BASE))
+    scale = 6e13  # the base riddle's largest coordinate, 15, becomes 9e14
+
+    def scaled(points):
+        return [[x * scale, y * scale] for x, y in points]
+
+    doc["border"] = scaled(doc["border"])
+    for item in [*doc["pieces"], *doc.get("walls", [])]:
+        item["polygon"] = scaled(item["polygon"])
+        if item.get("anchor"):
+            item["anchor"] = scaled([item["anchor"]])[0]
+    for t in doc["targets"]:
+        t["anchor"] = scaled([t["anchor"]])[0]
+    riddle, problems = _problems(doc, tmp_path)
+    assert riddle is not None, problems

@@ -10,7 +10,10 @@ Documented limits (a file over one of them is rejected, not read):
 
 * ``MAX_FILE_BYTES``: 4 MiB per riddle file;
 * ``MAX_VERTICES``: 2000 vertices per polygon;
-* ``MAX_PIECES``: 200 pieces; ``MAX_WALLS``: 2000 walls; ``MAX_TARGETS``: 200 targets.
+* ``MAX_PIECES``: 200 pieces; ``MAX_WALLS``: 2000 walls; ``MAX_TARGETS``: 200 targets;
+* ``MAX_COORDINATE``: every coordinate within ±1e15 (a kilometre in nanometres is
+  1e12): the geometry multiplies coordinates, and far beyond that its areas and
+  cross products overflow float64 (a border 1e300 across made validation fail).
 
 Examples
 --------
@@ -32,6 +35,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 __all__ = [
     "FORMAT",
+    "MAX_COORDINATE",
     "MAX_FILE_BYTES",
     "MAX_PIECES",
     "MAX_TARGETS",
@@ -51,10 +55,13 @@ MAX_VERTICES = 2000
 MAX_PIECES = 200
 MAX_WALLS = 2000
 MAX_TARGETS = 200
+MAX_COORDINATE = 1e15
 MOVE_NAMES = ("x", "y", "xy", "rotate")
 
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
 Point = Annotated[
-    tuple[float, float], Field(description="A point [x, y] in the riddle's own units.")
+    tuple[Coordinate, Coordinate],
+    Field(description="A point [x, y] in the riddle's own units, each within ±1e15."),
 ]
 PolygonPoints = Annotated[
     list[Point],

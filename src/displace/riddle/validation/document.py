@@ -21,7 +21,7 @@ from typing import Any
 
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
-from ..format import FORMAT, PieceSpec, RiddleDocument, TargetSpec, WallSpec
+from ..format import FORMAT, MAX_COORDINATE, PieceSpec, RiddleDocument, TargetSpec, WallSpec
 from ..problems import Problem, json_path
 from .degenerate import (
     MAX_RELATIVE_TOLERANCE,
@@ -80,10 +80,21 @@ def _structure_problems(exc: ValidationError, skip_format: bool = False) -> list
             msg = "unknown field (not part of displace-riddle/1)"
         elif err["type"] in ("finite_number",):
             msg = "must be a finite number (NaN and infinity are not allowed)"
+        elif _beyond_coordinates(err):
+            msg = (
+                f"{err['input']:.3g} is beyond ±{MAX_COORDINATE:.0e}, the largest coordinate a "
+                "riddle may have (the geometry's products of coordinates must not overflow)"
+            )
         elif err["type"] == "none_required":
             continue
         out.append(Problem("error", json_path(loc), msg))
     return out
+
+
+def _beyond_coordinates(err: Any) -> bool:
+    """Whether a pydantic error is a coordinate outside ±MAX_COORDINATE."""
+    ctx = err.get("ctx") or {}
+    return ctx.get("le") == MAX_COORDINATE or ctx.get("ge") == -MAX_COORDINATE
 
 
 def _unique(problems: list[Problem]) -> list[Problem]:
@@ -163,7 +174,10 @@ def _is_point_list(v: Any) -> bool:
             isinstance(p, list | tuple)
             and len(p) == 2
             and all(
-                isinstance(c, int | float) and not isinstance(c, bool) and math.isfinite(c)
+                isinstance(c, int | float)
+                and not isinstance(c, bool)
+                and math.isfinite(c)
+                and abs(c) <= MAX_COORDINATE
                 for c in p
             )
             for p in v
