@@ -58,3 +58,20 @@ def test_a_run_on_two_processes_counts_their_processor_time(tmp_path):
     summary = run(4, seed=SEED, jobs=2, out=tmp_path, solve_seconds=0.3, render=False)
     assert summary.cases == 4 and summary.defects == 0
     assert summary.cpu_seconds > 0.01  # the workers' time, not the idle parent's
+
+
+def test_an_overflow_warning_while_loading_is_a_defect(monkeypatch):
+    """A riddle the format accepts must not make numpy warn (a border 1e300 across once did)."""
+    import warnings
+
+    import displace.riddle.io as io
+
+    real = io.loads
+
+    def warning_loads(text):
+        warnings.warn("overflow encountered in multiply", RuntimeWarning, stacklevel=1)
+        return real(text)
+
+    monkeypatch.setattr(io, "loads", warning_loads)
+    outcome = check_case(make_case(SEED, 0), solve_seconds=0.2, render=False)
+    assert any("load warned: RuntimeWarning: overflow" in d for d in outcome.defects), outcome

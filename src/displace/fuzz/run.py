@@ -36,8 +36,10 @@ import re
 import signal
 import threading
 import time
+import warnings
 from collections import Counter
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -117,18 +119,38 @@ def check_case(
     """Load, solve, re-verify, replay independently and render one case."""
     t0 = time.perf_counter()
     defects: list[str] = []
-    riddle, refused = _load(case, defects)
+    with _arithmetic_warnings("load", defects):
+        riddle, refused = _load(case, defects)
     if riddle is None:
         status = "crashed" if defects and not refused else "refused"
         return Outcome(case.name, False, status, "", time.perf_counter() - t0, tuple(defects))
     status, reason = "crashed", ""
     try:
-        status, reason = _solve(case, riddle, solve_seconds, solve_nodes, defects)
+        with _arithmetic_warnings("solve", defects):
+            status, reason = _solve(case, riddle, solve_seconds, solve_nodes, defects)
     except Exception as exc:
         defects.append(f"solve raised {type(exc).__name__}: {exc}")
     if render:
         _render(riddle, defects)
     return Outcome(case.name, True, status, reason, time.perf_counter() - t0, tuple(defects))
+
+
+@contextmanager
+def _arithmetic_warnings(step: str, defects: list[str]) -> Iterator[None]:
+    """Every RuntimeWarning (an overflow, an invalid value) during ``step`` is a defect.
+
+    A user would see numpy's warning printed above the answer: the numbers of a
+    riddle the format accepts must not overflow (other warnings pass through).
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield
+    for w in caught:
+        if issubclass(w.category, RuntimeWarning):
+            where = f"{Path(w.filename).name}:{w.lineno}"
+            defects.append(f"{step} warned: {w.category.__name__}: {w.message} ({where})")
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
 def _load(case: Case, defects: list[str]) -> tuple[Any, bool]:
