@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from displace.fuzz.checks import check_case
 from displace.fuzz.mutate import Case
-from displace.fuzz.run import check_case
 from displace.riddle.io import read_problems
 
 FINDINGS = Path(__file__).parent / "findings"

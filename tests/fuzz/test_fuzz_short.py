@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import time
 
+from displace.fuzz.checks import check_case
 from displace.fuzz.mutate import MUTATIONS, make_case
-from displace.fuzz.run import check_case
 
 SEED = 2024
 CASES = 80

@@ -5,8 +5,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from displace.fuzz.checks import Outcome
 from displace.fuzz.mutate import Case
-from displace.fuzz.run import Outcome, write_finding
+from displace.fuzz.run import write_finding
 from displace.fuzz.shrink import defect_kind, shrink
 
 BASE = json.loads((Path(__file__).parents[1] / "riddle" / "valid_by_hand.json").read_text())

@@ -6,7 +6,7 @@ walls and targets (halves first, then one at a time), optional fields, and
 vertices of the polygons, keeping each removal only when the case still shows a
 defect *of the same kind* (:func:`defect_kind`: the defect's words before its
 first number or colon, so "solve took 3.1 s" and "solve took 2.7 s" are one kind).
-Every attempt runs the whole case again (:func:`~displace.fuzz.run.check_case`),
+Every attempt runs the whole case again (:func:`~displace.fuzz.checks.check_case`),
 so the search is bounded by ``attempts`` and ``seconds``; what it returns is
 always a case that still fails.
 
