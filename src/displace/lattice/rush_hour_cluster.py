@@ -291,14 +291,14 @@ def _compiled_passes(
     explore: Callable[..., Any], layout: RushHourLayout, start: int, out: int, max_states: int | None
 ) -> tuple[NDArray[np.uint64], NDArray[np.int16], int, int] | None:
     """Both passes by the compiled kernel; without a limit, room is doubled until the cluster fits."""
-    own, last = _own_cells(layout.vehicles)
-    occupied = np.uint64(layout.occupied(start))
     if max_states is not None and max_states < 1:
         return None
+    own, last = _own_cells(layout.vehicles)
+    occupied = np.uint64(layout.occupied(start))
     capacity = max_states if max_states is not None else _FIRST_CAPACITY
     while True:
         positions, distances, edges, solved = explore(
-            own, last, np.uint64(start), occupied, np.uint64(out), capacity
+            own, last, BITS, np.uint64(start), occupied, np.uint64(out), capacity
         )
         if edges >= 0:
             return positions, distances, int(edges), int(solved)

@@ -11,12 +11,14 @@ array of indices.  It needs numba (``pip install 'displace[fast]'``); without
 it, or with the environment variable ``DISPLACE_PURE_PYTHON=1``, :func:`kernel`
 is ``None`` and the explorer runs its pure-Python passes, which give the same
 cluster (tests/lattice/test_rush_hour_cluster.py holds the two to each other),
-some 30 times slower.
+10 to 25 times slower on clusters of hundreds to thousands of positions
+(``benchmarks/bench_generate.py``).
 
-``explore(own, last, start, occupied, red_out, capacity)``: ``own[i, p]`` is the
-mask of the cells vehicle ``i`` covers at offset ``p`` (``last[i]`` its largest
-offset), ``occupied`` the cells of the start position, walls included;
-``red_out`` the red car's offset when it is out.  Returns ``(positions,
+``explore(own, last, bits, start, occupied, red_out, capacity)``: ``own[i, p]``
+is the mask of the cells vehicle ``i`` covers at offset ``p`` (``last[i]`` its
+largest offset), ``bits`` the bits of a position per vehicle, ``occupied`` the
+cells of the start position, walls included; ``red_out`` the red car's offset
+when it is out.  Returns ``(positions,
 distance, edges, solved)``, ``distance[k]`` the optimal number of moves from
 ``positions[k]`` to the exit (``-1`` when none is solved); ``edges`` is ``-1``
 (and the arrays empty) when the cluster has more than ``capacity`` positions.
@@ -42,13 +44,11 @@ __all__ = ["PURE_PYTHON_ENV", "kernel"]
 #: set to ``1`` to run without compiled kernels (to compare, or where numba misbehaves)
 PURE_PYTHON_ENV = "DISPLACE_PURE_PYTHON"
 
-#: bits of a position per vehicle (as in rush_hour_cluster)
-BITS = 3
-_EMPTY = np.uint64(0xFFFF_FFFF_FFFF_FFFF)  # no position has all 64 bits set (16 vehicles × 3 bits)
+_EMPTY = np.uint64(0xFFFF_FFFF_FFFF_FFFF)  # no position: at most 18 vehicles × 3 bits are used
 _GOLDEN = np.uint64(0x9E37_79B9_7F4A_7C15)  # Fibonacci hashing's multiplier
 
 
-def _explore(own, last, start, occupied, red_out, capacity):  # pragma: no cover - compiled
+def _explore(own, last, bits_each, start, occupied, red_out, capacity):  # pragma: no cover
     n = own.shape[0]
     bits = 4
     while (1 << bits) < 2 * capacity + 2:
@@ -74,14 +74,14 @@ def _explore(own, last, start, occupied, red_out, capacity):  # pragma: no cover
     count = 1
     edges = 0
     done = 0
-    seven = np.uint64(7)
+    offset_mask = np.uint64((1 << bits_each) - 1)
     while done < count:
         s = positions[done]
         occ = occupancy[done]
         first_edge[done] = edges
         for i in range(n):
-            sh = np.uint64(BITS * i)
-            p = np.int64((s >> sh) & seven)
+            sh = np.uint64(bits_each * i)
+            p = np.int64((s >> sh) & offset_mask)
             rest = occ & ~own[i, p]
             base = s - (np.uint64(p) << sh)  # the position with vehicle i at offset 0
             for direction in (-1, 1):
@@ -109,7 +109,7 @@ def _explore(own, last, start, occupied, red_out, capacity):  # pragma: no cover
     queue = np.empty(count, dtype=np.int32)
     tail = 0
     for k in range(count):
-        if (positions[k] & seven) == red_out:
+        if (positions[k] & offset_mask) == red_out:
             distance[k] = 0
             queue[tail] = k
             tail += 1
