@@ -100,3 +100,28 @@ def test_the_same_riddles_with_or_without_the_compiled_explorer(monkeypatch):
     rush_hour_kernel.kernel.cache_clear()
     _rated.cache_clear()
     assert files[0] == files[1]
+
+
+def test_hard_riddles_are_climbed_to_by_rungs(monkeypatch):
+    """Past LADDER_FROM the first riddle starts beside a board found by easier rungs."""
+    from displace.generate import families
+
+    monkeypatch.setattr(families, "LADDER_FROM", 20)
+    rungs = []
+    real = families._stepping_stone
+
+    def spy(*args, **kwargs):
+        stone = real(*args, **kwargs)
+        rungs.append(stone)
+        return stone
+
+    monkeypatch.setattr(families, "_stepping_stone", spy)
+    one = [(dumps(g.riddle), g.solution.dumps(), g.moves)
+           for g in generate("rush-hour", count=2, seed=6, min_moves=24, jobs=1)]
+    two = [(dumps(g.riddle), g.solution.dumps(), g.moves)
+           for g in generate("rush-hour", count=2, seed=6, min_moves=24, jobs=2)]
+    assert one == two
+    assert all(moves >= 24 for *_, moves in one)
+    assert rungs and all(isinstance(stone, str) for stone in rungs), rungs  # a board each time
+    easy = real(None, "rush-hour", 6, 1, 0, 15, None, None, frozenset())  # below LADDER_FROM
+    assert easy is None

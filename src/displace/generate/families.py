@@ -3,9 +3,10 @@
 :func:`generate` is what ``displace generate FAMILY`` runs: ``count`` riddles,
 each drawn from random streams of its own (``seed``, its number and, for the
 exact families, the number of the climb) and, for the exact families, mostly
-climbing from beside the riddle before it (hard boards lie close together), so
-the same seed gives the same riddles, byte for byte, whatever the number of
-``jobs``; no cluster is handed out twice.
+climbing from beside the riddle before it (hard boards lie close together; the
+first riddle of 36 moves or more, beside a stepping stone found by easier
+rungs), so the same seed gives the same riddles, byte for byte, whatever the
+number of ``jobs``; no cluster is handed out twice.
 Each comes with a :class:`~displace.motion.solution.Solution` that the verifier
 has replayed; for ``rush-hour`` and ``sliding`` it is optimal (the lattice
 engine), for ``polygons`` it is ``auto``'s cleaned-up answer.
@@ -109,17 +110,27 @@ def generate(
     with _attempts(jobs) as first_success:
         for k in range(1, count + 1):
             name = f"{family}-{seed}-{k:0{width}d}"
-            tasks = (
-                _Attempt(family, seed, k, r, least, max_moves, walls,
-                         None if r % FRESH_EVERY == FRESH_EVERY - 1 else near, frozenset(seen))
-                for r in range(ATTEMPTS)
-            )
-            found = first_success(tasks)
+            found = None
+            for round_ in range(ROUNDS):
+                # the first round climbs beside the riddle before; later ones, and the first
+                # riddle, beside a stepping stone of their own (none for easy riddles)
+                if round_ or near is None:
+                    near = _stepping_stone(first_success, family, seed, k, round_, least,
+                                           max_moves, walls, frozenset(seen))
+                tasks = (
+                    _Attempt(family, seed, k, _ATTEMPT_BLOCK * round_ * ATTEMPTS + r, least,
+                             max_moves, walls,
+                             None if r % FRESH_EVERY == FRESH_EVERY - 1 else near, frozenset(seen))
+                    for r in range(ATTEMPTS)
+                )
+                found = first_success(tasks)
+                if found is not None:
+                    break
             if found is None:
                 raise GeneratorError(
                     f"no {family} riddle of {least}"
                     + (f" to {max_moves}" if max_moves is not None else " or more")
-                    + f" moves found in {ATTEMPTS} climbs"
+                    + f" moves found in {ROUNDS} rounds of {ATTEMPTS} climbs"
                 )
             thing, moves, states, label = found
             seen.add(label)
@@ -142,10 +153,49 @@ def generate(
             yield _finish(name, family, riddle, list(res.moves), optimal=True, states=states)
 
 
-#: climbs tried for one riddle of an exact family before giving up
+#: climbs of one round for one riddle of an exact family
 ATTEMPTS = 200
+#: rounds (each with a stepping stone of its own where the riddle is hard) before giving up
+ROUNDS = 5
 #: every this many attempts climbs from a fresh board instead of beside the previous riddle
 FRESH_EVERY = 4
+#: the first riddle of at least this many moves is climbed to by rungs (see _stepping_stone)
+LADDER_FROM = 36
+#: the rungs lie this many moves apart, the last one this far below the riddle asked for
+LADDER_STEP = 4
+#: attempt numbers per round: the riddle's own climbs, then each rung's
+_ATTEMPT_BLOCK = 3
+
+
+def _stepping_stone(
+    first_success: Callable[[Iterable[_Attempt]], _Found | None],
+    family: str, seed: int, number: int, round_: int, least: int, most: int | None,
+    walls: int | None, seen: frozenset[str],
+) -> Any:
+    """A board to climb beside towards ``least`` moves, reached by easier rungs first; or ``None``.
+
+    A climb from a fresh board seldom gets past 35 moves (a Rush Hour board of 40
+    took 70 s to minutes), but hard boards lie close together: boards
+    ``2 × LADDER_STEP`` moves easier are quick to find, and climbs from beside
+    one reach the next rung, then the riddle (3–12 s for 40 moves).  Each rung is
+    the first success of its own numbered attempts (round ``round_``), so the
+    rungs too are the same whatever the number of jobs.
+    """
+    if least < LADDER_FROM:
+        return None
+    near = None
+    for i, rung in enumerate((least - 2 * LADDER_STEP, least - LADDER_STEP), start=1):
+        tasks = (
+            _Attempt(family, seed, number, (_ATTEMPT_BLOCK * round_ + i) * ATTEMPTS + r, rung,
+                     most, walls,
+                     None if r % FRESH_EVERY == FRESH_EVERY - 1 else near, seen)
+            for r in range(ATTEMPTS)
+        )
+        found = first_success(tasks)
+        if found is None:
+            break
+        near = found[0]
+    return near
 
 
 class _Attempt(NamedTuple):
