@@ -110,3 +110,14 @@ def test_a_turn_of_a_piece_of_many_edges_keeps_the_limit():
     sol = solve(riddle, budget=Budget(seconds=1.0))
     assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2, sol.stats
     assert sol.status in ("solved", "gave_up"), sol.stats
+
+
+def test_many_walls_around_a_turning_piece_keep_the_limit():
+    # found by the fuzzer (seed 1, cases 40008 and 40963: the couch with 2,000 small walls):
+    # one GEOS union of its 6,012 C-obstacles took 1.7 s; they are now united a chunk at a
+    # time (cspace.space.united), so the limit is heard between the calls
+    riddle = load(Path(__file__).with_name("couch-among-many-walls.json"))
+    t0 = time.perf_counter()
+    sol = solve(riddle, budget=Budget(seconds=1.0))
+    assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2, sol.stats
+    assert sol.status in ("solved", "gave_up"), sol.stats

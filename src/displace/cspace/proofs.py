@@ -49,7 +49,7 @@ import shapely
 from ..motion.solution import Proof
 from ..riddle.pose import Pose
 from ..riddle.riddle import Piece, Riddle, Target
-from .space import PieceSpace
+from .space import PieceSpace, united
 
 __all__ = [
     "PROVERS",
@@ -226,9 +226,7 @@ def prove_disc_relaxation(riddle: Riddle) -> Proof | None:
         if int(shapely.get_num_coordinates(obstacles).sum()) > DISC_RELAXATION_VERTICES:
             continue
         if obstacles:
-            grown = shapely.union_all(
-                shapely.buffer(np.array(obstacles, dtype=object), r, quad_segs=16)
-            )
+            grown = united(shapely.buffer(np.array(obstacles, dtype=object), r, quad_segs=16))
             free = shapely.difference(inside, grown)
         else:
             free = inside

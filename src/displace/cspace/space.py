@@ -48,7 +48,7 @@ from ..riddle.pose import Pose
 from ..riddle.riddle import Riddle
 from .obstacles import FRAME_MARGIN, padded, piece_parts, static_parts, wall_hulls
 
-__all__ = ["FreeRegion", "PieceSpace", "State", "angle_key"]
+__all__ = ["FreeRegion", "PieceSpace", "State", "angle_key", "united"]
 
 Array = NDArray[np.float64]
 State = tuple[Pose, ...]
@@ -62,6 +62,14 @@ GEOS's buffer of a polygon whose holes overlap grows about quadratically with
 them, and one GEOS call cannot be interrupted by a time limit: 800 overlapping
 C-obstacles took 0.99 s that way against 0.057 s by the cascaded union (25: 12
 against 4 ms).  Up to 64 even the worst overlap costs tens of milliseconds."""
+UNION_CHUNK = 256
+"""C-obstacles united in one GEOS call at most (:func:`united`).
+
+One call cannot be interrupted by a time limit, and GEOS's cascaded union of a
+whole riddle's C-obstacles can take long: 6,012 of them (the couch with 2,000
+small walls) took 1.67 s as one ``disjoint_subset_union_all``, 0.30 s as one
+``union_all`` and 0.33 s in unions of 50 to 250 at a time, none longer than
+16 ms (fuzz seed 1, case 40008)."""
 _POLYGON = 3  # shapely's type id of a Polygon
 #: How far (a fraction of the tolerance) ``free(..., touching=True)`` erodes the C-obstacles.
 TOUCH = 1e-3
@@ -79,6 +87,25 @@ def angle_key(angle: float) -> float:
     """
     a = round(float(angle) % 360.0, 9)
     return 0.0 if a >= 360.0 else a
+
+
+def united(polygons: NDArray[np.object_]) -> shapely.Geometry:
+    """The union of ``polygons``, :data:`UNION_CHUNK` at a time, so that a time limit is heard.
+
+    A tree of unions: the chunks' unions are united again, chunk by chunk, until
+    one call holds them all.
+
+    >>> squares = shapely.box(np.arange(600.0), 0.0, np.arange(600.0) + 1.5, 1.0)
+    >>> float(united(squares).area)
+    600.5
+    """
+    level = np.asarray(polygons, dtype=object)
+    while len(level) > UNION_CHUNK:
+        level = np.array(
+            [shapely.union_all(level[i : i + UNION_CHUNK]) for i in range(0, len(level), UNION_CHUNK)],
+            dtype=object,
+        )
+    return shapely.union_all(level)
 
 
 @dataclass(frozen=True, eq=False)
@@ -294,7 +321,7 @@ class PieceSpace:
                 shell = shapely.get_exterior_ring(inside)
                 region = shapely.buffer(shapely.polygons(shell, holes=holes), 0.0)
             else:
-                region = shapely.difference(inside, shapely.disjoint_subset_union_all(sums))
+                region = shapely.difference(inside, united(sums))
             hit = self._static_free[key] = (region, inside)
             if len(self._static_free) > _CACHE:
                 self._static_free.popitem(last=False)
@@ -326,7 +353,7 @@ class PieceSpace:
             # each C-obstacle on its own: two that touch would otherwise merge first
             def eroded(polys: NDArray[np.object_]) -> shapely.Geometry:
                 thin = shapely.buffer(polys, -TOUCH * self.eps, join_style="mitre")
-                return shapely.disjoint_subset_union_all(thin)
+                return united(thin)
 
             key = ("touching", angle_key(angle))
             static = self._static_free.get(key)  # type: ignore[call-overload]

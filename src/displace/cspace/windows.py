@@ -40,6 +40,7 @@ import numpy as np
 import shapely
 
 from ..riddle.pose import Pose
+from .space import united
 
 if TYPE_CHECKING:
     from .space import PieceSpace
@@ -75,7 +76,7 @@ def disc_region(space: PieceSpace, state: Sequence[Pose]) -> shapely.Geometry:
     inside = border.buffer(-r, quad_segs=_QUAD_SEGS)
     if not walls and not others:
         return inside
-    grown = shapely.union_all(
+    grown = united(
         shapely.buffer(np.array([*walls, *others], dtype=object), r, quad_segs=_QUAD_SEGS)
     )
     return shapely.difference(inside, grown)
