@@ -101,23 +101,21 @@ def test_one_past_the_limit_is_refused_with_its_path(what):
     assert any(p.path == path and words in p.message for p in problems), problems
 
 
-def test_a_turn_of_a_piece_of_many_edges_keeps_the_limit():
-    # found by the fuzzer (seed 1, case 38: the piano bar given 2,000 vertices): the
-    # verifier checked 500 samples of its turn at once, a million polygons in GEOS calls
-    # that ran past the deadline; a chunk is now bounded by edges (sweep.TURN_CHUNK_EDGES)
-    riddle = load(Path(__file__).with_name("many-vertex-bar-turn.json"))
-    t0 = time.perf_counter()
-    sol = solve(riddle, budget=Budget(seconds=1.0))
-    assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2, sol.stats
-    assert sol.status in ("solved", "gave_up"), sol.stats
+#: riddles the fuzzer found where one GEOS call ran past the limit, and what bounds it now
+GEOS_CALLS_BOUNDED = {
+    # seed 1, case 38: the piano bar given 2,000 vertices; its turn was checked 500 samples at
+    # once, a million polygons; a chunk is now bounded by edges (verifier.sweep.TURN_CHUNK_EDGES)
+    "many-vertex-bar-turn.json": "the verifier's turn chunks",
+    # seed 1, cases 40008 and 40963: the couch among 2,000 small walls; one union of its 6,012
+    # C-obstacles took 1.7 s; they are now united a chunk at a time (cspace.space.united)
+    "couch-among-many-walls.json": "the C-obstacles' union",
+}
 
 
-def test_many_walls_around_a_turning_piece_keep_the_limit():
-    # found by the fuzzer (seed 1, cases 40008 and 40963: the couch with 2,000 small walls):
-    # one GEOS union of its 6,012 C-obstacles took 1.7 s; they are now united a chunk at a
-    # time (cspace.space.united), so the limit is heard between the calls
-    riddle = load(Path(__file__).with_name("couch-among-many-walls.json"))
+@pytest.mark.parametrize("name", sorted(GEOS_CALLS_BOUNDED))
+def test_long_geos_calls_are_cut_so_the_limit_holds(name):
+    riddle = load(Path(__file__).with_name(name))
     t0 = time.perf_counter()
     sol = solve(riddle, budget=Budget(seconds=1.0))
-    assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2, sol.stats
+    assert time.perf_counter() - t0 <= 1.0 * 1.1 + 0.2, (GEOS_CALLS_BOUNDED[name], sol.stats)
     assert sol.status in ("solved", "gave_up"), sol.stats

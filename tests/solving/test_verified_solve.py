@@ -82,6 +82,33 @@ def test_a_planner_that_raises_is_a_report_not_a_crash(monkeypatch):
     assert any("broken" in line for line in doc["details"]["traceback"])
 
 
+def test_a_verifier_that_raises_is_a_report_not_a_crash(monkeypatch):
+    """GEOS once raised inside the verifier (fuzz seed 1 case 48207): that too is a bug report."""
+
+    def broken(self, sol, **kw):
+        raise RuntimeError("an injected verifier bug")
+
+    monkeypatch.setattr(vs.Verifier, "solution", broken)
+    sol = solve(load("thesis/rotation"))
+    assert sol.status == "gave_up" and sol.stats.reason == "internal-error"
+    doc = json.loads(Path(sol.stats.bug_reports[0]).read_text())
+    assert "RuntimeError: an injected verifier bug" in doc["details"]["exception"]
+
+
+def test_a_clean_up_that_raises_keeps_the_verified_answer(monkeypatch):
+    import displace.cleanup
+
+    def broken(*args, **kw):
+        raise RuntimeError("an injected clean-up bug")
+
+    monkeypatch.setattr(displace.cleanup, "clean_moves", broken)
+    riddle = load("thesis/obstacles-2")
+    sol = solve(riddle, budget=Budget(seconds=60))
+    assert sol.status == "solved" and sol.stats.verified and verify_solution(riddle, sol)
+    doc = json.loads(Path(sol.stats.bug_reports[0]).read_text())
+    assert "RuntimeError: an injected clean-up bug" in doc["details"]["exception"]
+
+
 def test_kernel_disagreement_below_validation_never_crashes():
     """A piece 1e-7 across, past validation: the kernel and the verifier disagree throughout."""
     raw = json.loads((FINDINGS / "case-7-954.json").read_text())

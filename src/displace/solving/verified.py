@@ -183,6 +183,8 @@ class _Run:
                 return self._gave_up(Reason.SECONDS, note=_UNVERIFIED)
             except KeyboardInterrupt:
                 return self._gave_up(Reason.INTERRUPTED)
+            except Exception as exc:  # a bug in the verifier: report it, answer "gave up"
+                return self._crashed("verifying an answer raised an exception", exc)
             if report:
                 break
             if not self._reject(planner, sol, report):
@@ -255,6 +257,12 @@ class _Run:
             ))  # fmt: skip
         except (KeyboardInterrupt, VerificationTimeout):
             self.alarm.heard()  # the verified answer found before stands
+        except Exception as exc:  # a bug in the clean-up: reported; the verified answer stands
+            self.bugs.append(self._report("clean-up raised an exception", {
+                "moves": [str(m) for m in sol.moves],
+                "exception": f"{type(exc).__name__}: {exc}",
+                "traceback": traceback.format_exception(exc),
+            }))  # fmt: skip
         return sol
 
     def _report(self, what: str, details: dict[str, Any]) -> str:

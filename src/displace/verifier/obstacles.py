@@ -17,7 +17,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -92,17 +92,40 @@ class Obstacles:
             obs_idx, reg_idx = tree.query(obstacles, predicate="intersects")
             for j in np.unique(obs_idx):
                 cand = region[reg_idx[obs_idx == j]]
-                pieces = _with_area(shapely.intersection(cand, obstacles[j]))
+                pieces = _with_area(_overlaps(shapely.intersection, cand, obstacles[j]))
                 counts, area, depth = judge(shapely.union_all(pieces), self.eps, perimeter, pieces)
                 if counts:
                     found.append(Hit(kinds[j], ids[j], area, depth))
         outside = region[~shapely.within(region, self.border)]
         if len(outside):
-            pieces = _with_area(shapely.difference(outside, self.border))
+            pieces = _with_area(_overlaps(shapely.difference, outside, self.border))
             counts, area, depth = judge(shapely.union_all(pieces), self.eps, perimeter, pieces)
             if counts:
                 found.append(Hit("border", "", area, depth))
         return found
+
+
+def _overlaps(
+    operation: Callable[..., NDArray[np.object_]],
+    region: NDArray[np.object_],
+    obstacle: shapely.Geometry,
+) -> NDArray[np.object_]:
+    """``operation(region, obstacle)``, each invalid polygon of ``region`` taken as its convex hull.
+
+    A turn's cover holds a quadrilateral per edge and step; for a sliver of an
+    edge (a needle's tip turned by a hair) rounding can fold one into a bow-tie,
+    on which GEOS raises "side location conflict" (fuzz seed 1 case 48207).  Its
+    convex hull covers what it should cover, and more only by rounding, so the
+    check stays sound; valid polygons, nearly always all of them, are not
+    touched.
+    """
+    try:
+        return operation(region, obstacle)
+    except shapely.errors.GEOSException:
+        bad = ~shapely.is_valid(region)
+        region = region.copy()
+        region[bad] = shapely.convex_hull(region[bad])
+        return operation(region, obstacle)
 
 
 def _with_area(pieces: NDArray[np.object_]) -> NDArray[np.object_]:
