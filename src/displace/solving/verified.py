@@ -258,11 +258,8 @@ class _Run:
         except (KeyboardInterrupt, VerificationTimeout):
             self.alarm.heard()  # the verified answer found before stands
         except Exception as exc:  # a bug in the clean-up: reported; the verified answer stands
-            self.bugs.append(self._report("clean-up raised an exception", {
-                "moves": [str(m) for m in sol.moves],
-                "exception": f"{type(exc).__name__}: {exc}",
-                "traceback": traceback.format_exception(exc),
-            }))  # fmt: skip
+            details = {"moves": [str(m) for m in sol.moves], **_exception_details(exc)}
+            self.bugs.append(self._report("clean-up raised an exception", details))
         return sol
 
     def _report(self, what: str, details: dict[str, Any]) -> str:
@@ -316,8 +313,12 @@ class _Run:
             "planner": self.planner_cls.name,
             "search": self.search,
             "heuristic": self.heuristic,
-            "exception": f"{type(exc).__name__}: {exc}",
-            "traceback": traceback.format_exception(exc),
+            **_exception_details(exc),
         }
         self.bugs.append(self._report(what, details))
         return self._gave_up(INTERNAL_ERROR, note=f"{what}: {type(exc).__name__}: {exc}")
+
+
+def _exception_details(exc: BaseException) -> dict[str, Any]:
+    """What a bug report says of an exception: its type and message, and its traceback."""
+    return {"exception": f"{type(exc).__name__}: {exc}", "traceback": traceback.format_exception(exc)}
