@@ -52,3 +52,43 @@ def test_a_swallowed_ctrl_c_comes_again_and_the_watch_starts_with_it():
     assert out["after"] == ["displace-ctrl-c"]
     assert out["again"] is not None and out["again"] < 1.0, out
     assert out["left"] == [], "the watch ends with the solve"
+
+
+_GC_CHILD = """
+import gc, json, time
+from displace.solving.alarm import DeadlineReached, alarm_at
+
+def busy(seconds):
+    t0 = time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        pass
+
+def slow_callback(phase, info):  # as hypothesis's timing of the collector, made slow
+    if phase == "start":
+        busy(0.12)
+
+t0 = time.perf_counter()
+gc.callbacks.append(slow_callback)
+out = {}
+with alarm_at(t0 + 0.03) as alarm:
+    try:
+        gc.collect()  # the alarm rings while the callback runs
+        out["collected"] = time.perf_counter() - t0
+        busy(5)
+    except DeadlineReached:
+        out["heard"] = time.perf_counter() - t0
+        alarm.heard()
+gc.callbacks.remove(slow_callback)
+print(json.dumps(out))
+"""
+
+
+def test_a_ring_inside_a_collector_callback_is_put_off_not_lost():
+    done = subprocess.run(
+        [sys.executable, "-c", _GC_CHILD], capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout.strip().splitlines()[-1])
+    assert "Exception ignored" not in done.stderr, "the ring was swallowed"
+    # heard just after the callback (0.12 s), not a repeat later (0.28 s)
+    assert out["collected"] <= out["heard"] < out["collected"] + 0.1, out

@@ -6,7 +6,9 @@ turn of a many-sided piece about a far anchor); so in the main thread an alarm
 still runs then.  Ctrl-C raises :class:`KeyboardInterrupt` as usual, and both
 are raised again every :data:`REPEAT` seconds until the solve says it heard them
 (:meth:`Alarm.heard`): an exception raised inside a garbage-collector callback is
-swallowed by Python, and neither may be lost.  In other threads, and where
+swallowed by Python, and neither may be lost.  A ring that comes while such a
+callback runs is put off by :data:`PUT_OFF` seconds instead of being lost, so
+the deadline is not missed by a whole repeat.  In other threads, and where
 there is no ``setitimer``, nothing is installed and limits are cooperative only.
 
 Examples
@@ -24,6 +26,7 @@ True
 from __future__ import annotations
 
 import _thread
+import gc
 import signal
 import threading
 import time
@@ -31,10 +34,12 @@ from collections.abc import Iterator
 from contextlib import ExitStack, contextmanager
 from typing import Any
 
-__all__ = ["REPEAT", "Alarm", "DeadlineReached", "alarm_at"]
+__all__ = ["PUT_OFF", "REPEAT", "Alarm", "DeadlineReached", "alarm_at"]
 
 REPEAT = 0.25
 """Seconds between rings of the alarm (and repeats of Ctrl-C) until they are heard."""
+PUT_OFF = 0.002
+"""Seconds by which a ring is put off when it comes inside a garbage-collector callback."""
 _REPEATER = "displace-ctrl-c"
 
 
@@ -59,6 +64,9 @@ class Alarm:
     def ring(self, signum: int, frame: Any) -> None:
         if self.silent:
             return
+        if _in_gc_callback(frame):  # raised here, it would be swallowed: ring again soon
+            signal.setitimer(signal.ITIMER_REAL, PUT_OFF, REPEAT)
+            return
         self.rang = True
         raise DeadlineReached()
 
@@ -76,6 +84,17 @@ class Alarm:
     def unheard(self) -> bool:
         """Ctrl-C came a while ago and nothing has stopped on it (it was swallowed)."""
         return self.interrupted and not self.silent and time.perf_counter() - self.since > REPEAT
+
+
+def _in_gc_callback(frame: Any) -> bool:
+    """Whether ``frame`` or one that called it runs a callback of the garbage collector."""
+    codes = {getattr(cb, "__code__", None) for cb in gc.callbacks}
+    codes.discard(None)
+    while codes and frame is not None:
+        if frame.f_code in codes:
+            return True
+        frame = frame.f_back
+    return False
 
 
 @contextmanager
