@@ -13,6 +13,8 @@ answer up, and keeps every step inside the one budget the caller gave:
   piece about a far anchor); so in the main thread an alarm (:mod:`.alarm`) at
   ``limit × 1.02 + 0.05`` s stops whatever still runs then, with the statistics
   so far (reason ``seconds``).  In other threads the limit is cooperative only.
+  The caller's objects are kept out of the solve's garbage collections
+  (:mod:`.collector`), which cannot be interrupted.
 * **A rejected move is a bug, not a crash.**  When the verifier rejects an
   answer, the evidence goes to a bug report (:mod:`.bug_report`), the
   rejected move is excluded at the state it was made from
@@ -57,6 +59,7 @@ from ..verifier import Verifier
 from ..verifier.report import Report
 from .alarm import Alarm, DeadlineReached, alarm_at
 from .bug_report import write_bug_report
+from .collector import caller_objects_frozen
 
 __all__ = ["INTERNAL_ERROR", "LIMIT_SLACK", "MAX_REJECTIONS", "PLANNER_SHARE", "verified_solve"]
 
@@ -135,7 +138,11 @@ class _Run:
     def solve(self, cleanup: bool) -> Solution:
         answer: Solution | None = None
         # suppress: the alarm may ring between two guarded steps, or as it is stopped
-        with suppress(DeadlineReached), alarm_at(self.hard_end) as self.alarm:
+        with (
+            caller_objects_frozen(),
+            suppress(DeadlineReached),
+            alarm_at(self.hard_end) as self.alarm,
+        ):
             answer = self._solve(cleanup)
         return answer if answer is not None else self._gave_up(Reason.INTERRUPTED)
 
