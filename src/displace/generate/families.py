@@ -117,13 +117,10 @@ def generate(
                 if round_ or near is None:
                     near = _stepping_stone(first_success, family, seed, k, round_, least,
                                            max_moves, walls, frozenset(seen))
-                tasks = (
-                    _Attempt(family, seed, k, _ATTEMPT_BLOCK * round_ * ATTEMPTS + r, least,
-                             max_moves, walls,
-                             None if r % FRESH_EVERY == FRESH_EVERY - 1 else near, frozenset(seen))
-                    for r in range(ATTEMPTS)
-                )
-                found = first_success(tasks)
+                found = first_success(_climbs(
+                    _Attempt(family, seed, k, _ATTEMPT_BLOCK * round_ * ATTEMPTS, least,
+                             max_moves, walls, near, frozenset(seen))
+                ))  # fmt: skip
                 if found is not None:
                     break
             if found is None:
@@ -185,13 +182,10 @@ def _stepping_stone(
         return None
     near = None
     for i, rung in enumerate((least - 2 * LADDER_STEP, least - LADDER_STEP), start=1):
-        tasks = (
-            _Attempt(family, seed, number, (_ATTEMPT_BLOCK * round_ + i) * ATTEMPTS + r, rung,
-                     most, walls,
-                     None if r % FRESH_EVERY == FRESH_EVERY - 1 else near, seen)
-            for r in range(ATTEMPTS)
-        )
-        found = first_success(tasks)
+        found = first_success(_climbs(
+            _Attempt(family, seed, number, (_ATTEMPT_BLOCK * round_ + i) * ATTEMPTS, rung,
+                     most, walls, near, seen)
+        ))  # fmt: skip
         if found is None:
             break
         near = found[0]
@@ -213,6 +207,14 @@ class _Attempt(NamedTuple):
 
 
 _Found = tuple[Any, int, int, str]  # board or riddle, moves, cluster size, cluster name
+
+
+def _climbs(first: _Attempt) -> Iterator[_Attempt]:
+    """A round of :data:`ATTEMPTS` climbs numbered on from ``first``'s, every
+    :data:`FRESH_EVERY`-th from a fresh board instead of beside ``first.near``."""
+    for r in range(ATTEMPTS):
+        fresh = r % FRESH_EVERY == FRESH_EVERY - 1
+        yield first._replace(attempt=first.attempt + r, near=None if fresh else first.near)
 
 
 def _climb(task: _Attempt) -> _Found | None:
