@@ -8,8 +8,8 @@ and processor seconds: on a loaded machine the second is the one to trust) and
 one solve under a time limit of ``S`` seconds (its time, verdict and growth of
 resident memory); then the slow riddles of ``tests/limits/slow_riddles.py`` and
 the riddle files of ``tests/limits/`` (where one GEOS call once ran past the
-limit) under the same limit, ``K`` solves each (median and longest), against the
-promise ``S × 1.1 + 0.2``.  With ``--heap H`` the process first makes ``H`` lists
+limit) under the same limit, ``K`` solves each (median and longest, and the
+longest full garbage collection during them), against the promise ``S × 1.1 + 0.2``.  With ``--heap H`` the process first makes ``H`` lists
 of 60 numbers and keeps them, as a large program (or a test run) holds objects
 that the garbage collector walks.  Timings on a shared machine are rough:
 compare within one run.
@@ -18,6 +18,7 @@ compare within one run.
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import statistics
 import sys
@@ -68,20 +69,37 @@ def main() -> int:
               f"{verdict:>16} {rss_mb() - before:8.0f}")  # fmt: skip
     print(f"\nslow riddles, limit {args.limit:g} s (promise {promise:.2f} s), {args.solve_runs} "
           f"solves each, {len(heap):,} lists held")  # fmt: skip
-    print(f"{'riddle':28} {'median s':>8} {'longest s':>9}  verdicts")
+    print(f"{'riddle':28} {'median s':>8} {'longest s':>9} {'full gc s':>9}  verdicts")
     made = [make() for make in (slow_riddles.walled_off, slow_riddles.slow_turns,
                                 slow_riddles.slow_to_verify, slow_riddles.sliding_pen)]  # fmt: skip
     files = sorted((ROOT / "tests" / "limits").glob("*.json"))
     for label, riddle in [(r.name, r) for r in made] + [(f.name, load(f)) for f in files]:
-        took, verdicts = [], set()
+        took, verdicts, pauses = [], set(), [0.0]
+        gc.callbacks.append(timer := _full_collections(pauses))
         for _ in range(args.solve_runs):
             t0 = time.perf_counter()
             sol = solve(riddle, budget=Budget(seconds=args.limit))
             took.append(time.perf_counter() - t0)
             verdicts.add(f"{sol.status}/{sol.stats.reason or '-'}")
-        print(f"{label[:28]:28} {statistics.median(took):8.2f} {max(took):9.2f}  "
+        gc.callbacks.remove(timer)
+        print(f"{label[:28]:28} {statistics.median(took):8.2f} {max(took):9.2f} "
+              f"{max(pauses):9.3f}  "
               f"{', '.join(sorted(verdicts))} {'held' if max(took) <= promise else 'OVERSHOT'}")  # fmt: skip
     return 0
+
+
+def _full_collections(pauses: list[float]):
+    """A ``gc`` callback that appends each full collection's seconds to ``pauses``."""
+    began = [0.0]
+
+    def timer(phase: str, info: dict) -> None:
+        if info["generation"] == 2:
+            if phase == "start":
+                began[0] = time.perf_counter()
+            else:
+                pauses.append(time.perf_counter() - began[0])
+
+    return timer
 
 
 if __name__ == "__main__":
